@@ -32,7 +32,7 @@ CFLAGS  ?= $(OPT)
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow -Wno-unused-parameter -fPIC $(SANFLAGS)
 CPPFLAGS += -Iinclude -Isrc/lib -I$(B)/gen $(NLOPT_CFLAGS) -DWHISKER_DATADIR='"$(PREFIX)/share/whisker"'
 LDFLAGS += $(SANFLAGS)
-LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) -lpthread -lm
+LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) $(SUNDIALS_LIBS) -lpthread -lm
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(B)/obj/lib/%.o)

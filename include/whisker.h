@@ -815,6 +815,184 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   whisker_module_fit *m, whisker_error *err);
 
 
+/* ------------------------------------------------------------------ */
+/* Simulation (whisker-sim): the forced oscillator of eq 1, CVODE      */
+/* ------------------------------------------------------------------ */
+
+/*
+ * J theta'' + B theta' + K theta = M(t), v = C l theta (whisker(7)
+ * "Simulation"), integrated with SUNDIALS CVODE (Adams or BDF) or by the
+ * exact discretisation of the linear 2x2 system (matrix exponential,
+ * exact for piecewise-polynomial and sinusoidal forcing).  Output is
+ * streamed sample by sample to a caller's sink: memory stays flat.
+ * Records (force, moment or flow) are the caller's arrays, linear between
+ * samples (non-uniform times allowed); the integrator stops at every
+ * sample and re-initialises at every discontinuity (pulse edges), so
+ * nothing between samples is stepped over.
+ */
+
+/* The simulated sensor: everything the right-hand side needs. */
+typedef struct {
+	double K, B, J;      /* N m/rad, N m s/rad, kg m^2 (eq 1)              */
+	double C, ell;       /* v = C ell theta: V/m, m                        */
+	double A, z_cp;      /* projected area m^2, centre of pressure m:
+	                        M = z_cp F, drag M = 0.5 rho cd U|U| A z_cp    */
+	double rho, cd, St;  /* fluid density, drag coefficient, Strouhal      */
+	double d, d_tip;     /* root and tip diameter, m (d_tip NAN: uniform)  */
+	double L, L_wet;     /* shaft and wetted length, m (strip theory)      */
+	double theta_max;    /* follicle-wall contact angle, rad               */
+} whisker_sim_model;
+
+/* K, B, J from whisker_lumped() and A, z_cp from whisker_predict() of
+ * dsg: the same sensor as whisker-design describes.  K, B, J may then be
+ * overwritten (e.g. from a fit row). */
+whisker_status whisker_sim_model_design(const whisker_design *dsg,
+                                        whisker_sim_model *m,
+                                        whisker_error *err);
+
+typedef enum {
+	WHISKER_FORCE_NONE = 0,  /* free response from theta0, omega0          */
+	WHISKER_FORCE_STEP,      /* F = F0 for t >= start                       */
+	WHISKER_FORCE_IMPULSE,   /* angular impulse P (N m s): omega += P/J at t0 */
+	WHISKER_FORCE_PULSE,     /* F = F0 on [start, start + width)            */
+	WHISKER_FORCE_SINE,      /* F = F0 sin(2 pi f0 (t - t0))                */
+	WHISKER_FORCE_CHIRP,     /* F = F0 sin(phase), f0 -> f1 over the run    */
+	WHISKER_FORCE_FORCE_REC, /* recorded F(t), N: M = z_cp F                */
+	WHISKER_FORCE_MOMENT_REC,/* recorded M(t), N m                          */
+	WHISKER_FORCE_FLOW_REC   /* recorded U(t), m/s: drag at z_cp            */
+} whisker_force_kind;
+
+typedef struct {
+	whisker_force_kind kind;
+	double F0;           /* N: step, pulse, sine, chirp amplitude          */
+	double P;            /* impulse, N m s                                 */
+	double start, width; /* step and pulse start (NAN: t0) and width, s    */
+	double f0, f1;       /* sine frequency; chirp start and stop, Hz       */
+	int chirp_log;       /* chirp: logarithmic sweep (else linear)         */
+	const double *t, *x; /* record times (strictly increasing) and values  */
+	size_t n;            /* record samples (>= 2)                          */
+} whisker_forcing;
+
+void whisker_forcing_init(whisker_forcing *f, whisker_force_kind kind);
+
+typedef enum {
+	WHISKER_SIM_ADAMS = 0, /* CVODE Adams-Moulton (fixed point or Newton) */
+	WHISKER_SIM_BDF,       /* CVODE BDF, dense Newton                     */
+	WHISKER_SIM_EXACT      /* matrix exponential of the linear system     */
+} whisker_sim_method;
+
+/* Default tolerances: 100 periods of impulse, step, pulse and sine from
+ * rest (three presets, water and air) stay within 1e-8 of the closed
+ * form relative to the largest |theta| (6e-9 measured, tests/unit). */
+#define WHISKER_SIM_RTOL 1e-11
+#define WHISKER_SIM_MAX_STEPS 500000L
+
+typedef struct {
+	whisker_sim_method method;
+	int fixed_point;     /* Adams: fixed-point iteration instead of Newton
+	                        with a dense solver (Newton, the default, is
+	                        faster at equal error: see make bench)        */
+	double rtol;         /* relative tolerance (WHISKER_SIM_RTOL)          */
+	double atol;         /* absolute tolerance on theta, rad (NAN: 0.1 rtol
+	                        times the response scale: the largest of
+	                        |theta0|, |omega0|/omega_n and the static
+	                        deflection of the forcing; on omega: atol
+	                        times omega_n)                                 */
+	double t0;           /* start time, s (NAN: 0, or a record's first)    */
+	double duration;     /* s (NAN: a record's span from t0, else 10
+	                        settling times of eq 8, 80 J/B)                */
+	double theta0, omega0; /* initial state, rad and rad/s                 */
+	double rate;         /* output rate, Hz (NAN: a record's own times, else
+	                        20 samples per period of fd, or of fn)          */
+	int every_step;      /* a sample at each CVODE step instead of a rate   */
+	double max_step;     /* s (NAN: 1/(20 max(fn, forcing f)), section 9;
+	                        0: unlimited)                                  */
+	long max_steps;      /* steps allowed between two outputs             */
+	/* optional physics, off by default (whisker(7) "Simulation") */
+	int rel_drag;        /* strip-theory drag of the relative velocity
+	                        U - z omega (replaces the rigid drag)           */
+	int contact;         /* follicle-wall contact at |theta| = theta_max    */
+	double contact_stiffness; /* N m/rad (NAN: 1e6 K)                      */
+	double contact_damping;   /* damping ratio of the contact (NAN: 1)     */
+	double lift;         /* vortex-shedding lift coefficient C_L (0: off)  */
+} whisker_sim_opts;
+
+void whisker_sim_defaults(whisker_sim_opts *o);
+
+/* One output sample.  U is NAN without a flow record; contact is 0 or 1. */
+typedef struct {
+	double t, F, M, theta, omega, v, U;
+	int contact;
+} whisker_sim_sample;
+
+/* Called per sample; a status other than WHISKER_OK stops the run and is
+ * returned as is (the sink fills err itself). */
+typedef whisker_status (*whisker_sim_sink)(void *ctx,
+                                           const whisker_sim_sample *s,
+                                           whisker_error *err);
+
+typedef struct {
+	long steps, rhs_evals, jac_evals, err_test_fails, conv_fails;
+	long nonlin_iters, reinits, roots, stops;
+	size_t samples;
+	double t_reached;    /* time integrated to (the failure time)          */
+	double h_last;       /* last step size, s                              */
+	double rtol, atol;   /* tolerances used (atol on theta)                */
+	double t0, t_end;    /* the run's span                                 */
+} whisker_sim_stats;
+
+/* Integrate; every sample goes to sink (may be NULL).  Statuses:
+ * WHISKER_EUSAGE (bad model, forcing or options, exact method with
+ * chirp or nonlinear physics), WHISKER_EDATA (record not increasing, NaN),
+ * WHISKER_ENOSOLUTION (CVODE failed: err names CVODE's flag and the time
+ * reached, stats->t_reached holds it), WHISKER_ENOMEM, or the sink's. */
+whisker_status whisker_simulate(const whisker_sim_model *m,
+                                const whisker_forcing *f,
+                                const whisker_sim_opts *o,
+                                whisker_sim_sink sink, void *ctx,
+                                whisker_sim_stats *stats,
+                                whisker_error *err);
+
+/* Closed form of the linear model at time t (none, impulse, step, pulse,
+ * sine from rest plus the free response of theta0, omega0 at t0; any
+ * damping ratio).  WHISKER_EUSAGE for forcings without one. */
+int whisker_sim_has_closed_form(const whisker_forcing *f);
+whisker_status whisker_sim_closed_form(const whisker_sim_model *m,
+                                       const whisker_forcing *f, double t0,
+                                       double theta0, double omega0, double t,
+                                       double *theta, double *omega,
+                                       whisker_error *err);
+
+/* Steady-state response to F = F0 sin(2 pi f t). */
+typedef struct {
+	double f;            /* Hz                                            */
+	double theta_amp;    /* rad                                           */
+	double v_amp;        /* V                                             */
+	double lag;          /* phase lag of theta behind F, rad, [0, pi)      */
+	double gain;         /* theta_amp / (z_cp F0), rad/(N m)               */
+	int simulated;       /* 1: from a simulated steady state               */
+} whisker_freq_point;
+
+/* Linear model (no optional physics in o, or o NULL): eq 3 corrected via
+ * whisker_response().  Otherwise simulated from rest until the transient
+ * has decayed below o->rtol, then the fundamental is measured by a
+ * Fourier projection over whole periods. */
+whisker_status whisker_sim_steady(const whisker_sim_model *m,
+                                  const whisker_sim_opts *o, double F0,
+                                  double f, whisker_freq_point *pt,
+                                  whisker_error *err);
+/* The amplitude peak in [f_lo, f_hi]: linear, f_r of eq 4 (the band edge
+ * when f_r is outside or absent); nonlinear, golden-section search on the
+ * simulated amplitude in log f.  pt->gain over the DC gain in *peak_gain. */
+whisker_status whisker_sim_peak(const whisker_sim_model *m,
+                                const whisker_sim_opts *o, double F0,
+                                double f_lo, double f_hi,
+                                whisker_freq_point *pt, double *peak_gain,
+                                whisker_error *err);
+/* 1 when any optional physics is on (the closed forms do not apply). */
+int whisker_sim_nonlinear(const whisker_sim_opts *o);
+
+
 #ifdef __cplusplus
 }
 #endif
