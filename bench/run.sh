@@ -81,3 +81,35 @@ for args in "--preset EF10" "--preset EF10 --modulus 3psi --length 6.7in"; do
 	e=$(date +%s.%N)
 	awk -v s="$s" -v e="$e" -v a="$args" 'BEGIN { printf "%-48s %.2f ms\n", a, (e - s) * 1000 / 200 }'
 done
+
+echo
+echo "== simulation: EF10 sine at f_r from rest, 100 s, 1 kHz output (1e5 rows); a 1e5-sample flow record"
+"$B/bench/bench_sim" "$out" >"$tmp/sim.txt" 2>&1 || echo "bench_sim failed: $(tail -1 "$tmp/sim.txt")"
+$PY bench/bench_sim.py "$out" >>"$tmp/sim.txt" 2>&1 || echo "SciPy peer failed: $(tail -1 "$tmp/sim.txt")"
+rm -f "$out"/whisker-bench-flow*.csv
+awk '
+/^#/ { print; next }
+NF >= 4 { c = $1; m = $2; t[c, m] = $3; e[c, m] = $4; key[c] = key[c] " " m
+	ours = (m ~ /^(adams|bdf|exact|closed)/)
+	printf "%-5s %-28s %10.4f s  max error %-9s rad %s\n", c, (ours ? "whisker " : "") m, $3, $4, $6 " " $7 }
+END {
+	# peer / fastest of ours at equal or smaller error
+	n = split("sine:RK45 sine:DOP853 sine:LSODA sine:lsim flow:RK45 flow:LSODA", P, " ")
+	for (i = 1; i <= n; i++) {
+		split(P[i], q, ":"); c = q[1]; p = q[2]
+		if (!((c, p) in t)) continue
+		best = ""; bt = 0
+		split(key[c], ms, " ")
+		for (j in ms) {
+			m = ms[j]
+			if (m !~ /^(adams|bdf|exact)/) continue
+			if (e[c, m] + 0 <= e[c, p] + 0 && (best == "" || t[c, m] + 0 < bt)) { best = m; bt = t[c, m] }
+		}
+		if (best != "")
+			printf "ratio %s %s / whisker %s (error %s <= %s): %.1fx\n", c, p, best, e[c, best], e[c, p], t[c, p] / bt
+		else
+			printf "ratio %s %s: no whisker run at equal or smaller error\n", c, p
+	}
+	if (("sine", "exact") in t && t["sine", "closed-form"] > 0)
+		printf "ratio sine exact / closed form: %.2f (target <= 10)\n", t["sine", "exact"] / t["sine", "closed-form"]
+}' "$tmp/sim.txt"

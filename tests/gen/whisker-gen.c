@@ -3,11 +3,14 @@
  *
  *   whisker-gen impulse [key=value ...]   t[s],theta[rad] ring-down
  *   whisker-gen scale   [key=value ...]   angle[rad],load[g],phase
+ *   whisker-gen flow    [key=value ...]   t[s],U[m/s] flow record
  *
  * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter seed
  * scale keys:   K T0 hyst arm theta_max npts quant_g noise_g seed
+ * flow keys:    fs n U0 Ua fa reverse noise jitter seed (synth_flow.h)
  * The comment header records the command and the true parameters. */
 #include "synth.h"
+#include "synth_flow.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,16 +30,49 @@ static int set(const char *kv, const char *key, double *v)
 	return 1;
 }
 
+static int gen_flow(int argc, char **argv)
+{
+	double fs = 1000, n = 2001, U0 = 0.3, Ua = 0.1, fa = 3, rev = 0, noise = 0, jit = 0, seed = 1;
+	for (int i = 2; i < argc; i++)
+		if (!(set(argv[i], "fs", &fs) || set(argv[i], "n", &n) || set(argv[i], "U0", &U0) ||
+		      set(argv[i], "Ua", &Ua) || set(argv[i], "fa", &fa) || set(argv[i], "reverse", &rev) ||
+		      set(argv[i], "noise", &noise) || set(argv[i], "jitter", &jit) || set(argv[i], "seed", &seed))) {
+			fprintf(stderr, "whisker-gen: unknown key %s\n", argv[i]);
+			return 64;
+		}
+	if (!(fs > 0) || !(n >= 2) || !(jit >= 0 && jit < 1)) {
+		fprintf(stderr, "whisker-gen: flow needs fs > 0, n >= 2 and 0 <= jitter < 1\n");
+		return 64;
+	}
+	synth_flow_p p = { fs, (size_t)n, U0, Ua, fa, rev != 0, noise, jit, (uint64_t)seed };
+	double *t = malloc(p.n * sizeof *t), *u = malloc(p.n * sizeof *u);
+	if (!t || !u)
+		return 71;
+	synth_flow(&p, t, u);
+	printf("# truth: U = U0 c(t) + Ua sin(2 pi fa t) + noise, c = %s\n",
+	       p.reverse ? "cos(2 pi t/T), T = span (reverses at T/4 and 3T/4)" : "1");
+	printf("# truth: U0 = %.17g m/s, Ua = %.17g m/s, fa = %.17g Hz, span T = %.17g s, noise = %g m/s, jitter = %g\n",
+	       U0, Ua, fa, synth_flow_span(&p), noise, jit);
+	printf("t[s],U[m/s]\n");
+	for (size_t i = 0; i < p.n; i++)
+		printf("%.9g,%.9g\n", t[i], u[i]);
+	free(t);
+	free(u);
+	return ferror(stdout) || fflush(stdout) ? 74 : 0;
+}
+
 int main(int argc, char **argv)
 {
-	if (argc < 2 || (strcmp(argv[1], "impulse") && strcmp(argv[1], "scale"))) {
-		fprintf(stderr, "usage: whisker-gen impulse|scale [key=value ...]\n");
+	if (argc < 2 || (strcmp(argv[1], "impulse") && strcmp(argv[1], "scale") && strcmp(argv[1], "flow"))) {
+		fprintf(stderr, "usage: whisker-gen impulse|scale|flow [key=value ...]\n");
 		return 64;
 	}
 	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
 	for (int i = 1; i < argc; i++)
 		printf(" %s", argv[i]);
 	printf("\n");
+	if (!strcmp(argv[1], "flow"))
+		return gen_flow(argc, argv);
 	if (!strcmp(argv[1], "impulse")) {
 		double fs = 5000, n = 5000, t_pre = 0.05, A = 0.01, fn = 64.82, zeta = 0.06222,
 		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1;
