@@ -36,13 +36,15 @@ LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) -lpthread -lm
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(B)/obj/lib/%.o)
-CLI_COMMON := $(B)/obj/cli/common.o
-PROGS   := $(patsubst src/cli/%.c,%,$(filter-out src/cli/common.c,$(wildcard src/cli/whisker-*.c)))
+CLI_SRC := $(filter-out src/cli/whisker-%.c,$(wildcard src/cli/*.c))
+CLI_COMMON := $(CLI_SRC:src/cli/%.c=$(B)/obj/cli/%.o)
+PROGS   := $(patsubst src/cli/%.c,%,$(wildcard src/cli/whisker-*.c))
 BINS    := $(PROGS:%=$(B)/bin/%)
 TEST_SRC := $(sort $(wildcard tests/unit/test_*.c))
 TESTS   := $(TEST_SRC:tests/unit/%.c=$(B)/tests/%)
 MANS    := $(wildcard man/*.[137])
 
+.SECONDARY:
 .PHONY: all check deps deps-bench demo bench install uninstall clean lint figures fuzz
 all: $(B)/libwhisker.a $(B)/libwhisker.so $(B)/whisker.pc $(BINS)
 
@@ -54,7 +56,7 @@ $(B)/gen/presets.inc: data/modules.csv tools/gen-presets.awk
 	@mkdir -p $(@D)
 	awk -f tools/gen-presets.awk data/modules.csv > $@
 $(B)/obj/lib/params.o: $(B)/gen/presets.inc
-$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h
+$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/frame.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Isrc/cli $(CFLAGS) -c -o $@ $<
 $(B)/libwhisker.a: $(LIB_OBJ)

@@ -34,7 +34,8 @@ typedef enum {
 	WHISKER_ECANTCREAT,  /* cannot create output (exit 73)              */
 	WHISKER_EIO,         /* read or write error (exit 74)               */
 	WHISKER_ENOMEM,      /* out of memory (exit 71)                     */
-	WHISKER_EINTERNAL    /* bug or library failure (exit 70)            */
+	WHISKER_EINTERNAL,   /* bug or library failure (exit 70)            */
+	WHISKER_EUNAVAILABLE /* a needed program is missing, e.g. gnuplot (69) */
 } whisker_status;
 
 /* Where and what.  Empty strings / 0 mean "not applicable". */
@@ -46,7 +47,7 @@ typedef struct whisker_error {
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
-/* sysexits.h code for a status (0, 1, 64, 65, 66, 70, 71, 73, 74). */
+/* sysexits.h code for a status (0, 1, 64, 65, 66, 69, 70, 71, 73, 74). */
 int whisker_exit_code(whisker_status st);
 /* Clear an error record. */
 void whisker_error_clear(whisker_error *err);
@@ -194,6 +195,46 @@ void whisker_writer_bytes(whisker_writer *w, const char *s, size_t len);
  * commit == 0: discard (unlink the temporary file).  Frees w. */
 whisker_status whisker_writer_close(whisker_writer *w, int commit,
                                     whisker_error *err);
+
+/* ------------------------------------------------------------------ */
+/* Output column tables                                                */
+/* ------------------------------------------------------------------ */
+
+/* One output column of a result struct: its name (header, JSON key), SI
+ * unit ("1" dimensionless, NULL for text), help line, and where its value
+ * lies in the struct.  A table of these drives a program's header, its
+ * row writer, the OUTPUT list of --help and the man-page check. */
+typedef enum {
+	WHISKER_COL_NUM = 0, /* double; non-finite: empty cell / null        */
+	WHISKER_COL_COUNT,   /* size_t                                       */
+	WHISKER_COL_INT,     /* int                                          */
+	WHISKER_COL_TEXT,    /* char array in the struct                     */
+	WHISKER_COL_STRP,    /* const char * (NULL: empty)                   */
+	WHISKER_COL_ENUM,    /* int index into names[]                       */
+	WHISKER_COL_WARN     /* whisker_warnings: "W01:severe;W07"            */
+} whisker_col_kind;
+
+typedef struct {
+	const char *name;
+	const char *unit;
+	const char *help;
+	whisker_col_kind kind;
+	size_t offset;
+	size_t when;               /* 1 + offset of an int flag that must be
+	                            * nonzero for a value (else empty); 0: always */
+	const char *const *names;  /* WHISKER_COL_ENUM: the value names       */
+} whisker_column;
+
+/* Write the cell of column c for the struct at rec. */
+void whisker_writer_column(whisker_writer *w, const whisker_column *c,
+                           const void *rec);
+/* The value of a numeric column (NUM, COUNT, INT; NAN otherwise or when
+ * its flag is off). */
+double whisker_column_value(const whisker_column *c, const void *rec);
+/* Header text of a column: "fn", or with units != 0 "fn[Hz]" (no unit
+ * for text and dimensionless columns; the CSV reader reads it back). */
+void whisker_column_header(const whisker_column *c, int units, char *buf,
+                           size_t size);
 
 /* ------------------------------------------------------------------ */
 /* Design parameters (MODEL.md sections 1, 4, 9)                       */
@@ -814,6 +855,17 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   double u_J_geom, double b2ell2,
                                   whisker_module_fit *m, whisker_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Output columns of the results (see "Output column tables" above)    */
+/* ------------------------------------------------------------------ */
+
+/* The columns of whisker_rd_fit, whisker_scale_fit and
+ * whisker_module_fit, in output order; *n is set to the count. */
+const whisker_column *whisker_rd_columns(size_t *n);
+const whisker_column *whisker_scale_columns(size_t *n);
+const whisker_column *whisker_module_columns(size_t *n);
+/* The columns of whisker_prediction (the whisker_output_* table). */
+const whisker_column *whisker_prediction_columns(size_t *n);
 
 #ifdef __cplusplus
 }

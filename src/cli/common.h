@@ -14,12 +14,35 @@
 enum {
 	CLI_OPT_FORMAT = 1000, CLI_OPT_PRECISION, CLI_OPT_STRICT, CLI_OPT_SKIP,
 	CLI_OPT_HELP, CLI_OPT_VERSION, CLI_OPT_PRESET, CLI_OPT_MEDIUM,
+	CLI_OPT_COLUMNS, CLI_OPT_UNITS, CLI_OPT_WARNINGS, CLI_OPT_SWEEP,
+	CLI_OPT_SHARD, CLI_OPT_JOBS, CLI_OPT_OUTPUT,
 	CLI_OPT_PROG = 1100,
 	CLI_OPT_PARAM = 2000
 };
 
+/* --warnings */
+enum { CLI_WARN_SUMMARY = 0, CLI_WARN_FULL, CLI_WARN_NONE };
+
+#define CLI_MAX_SWEEPS 16
+#define CLI_MAX_JOBS 64
+/* a sweep id at or above this is the program's own (id - CLI_SWEEP_OWN) */
+#define CLI_SWEEP_OWN 100000L
+
+/* --sweep NAME=[log:]START:STOP:COUNT */
+typedef struct {
+	long id;                /* parameter id, or CLI_SWEEP_OWN + own id  */
+	int log;
+	double a, b;
+	unsigned long long count;
+	const char *column;
+} cli_sweep;
+
+struct cli_program;
+
 typedef struct cli {
 	const char *prog;
+	const struct cli_program *def;
+	whisker_error err;      /* a usage message being built             */
 	const char *out_path;   /* -o FILE, NULL: standard output */
 	whisker_format format;
 	int precision;          /* 0: shortest round trip */
@@ -27,7 +50,19 @@ typedef struct cli {
 	int skip_bad;           /* --skip-bad-rows */
 	long skipped;           /* rows skipped */
 	int hide_header;        /* csv/tsv: no header line (later shards) */
+	int units;              /* --units: headers as fn[Hz] */
+	const char *columns;    /* --columns LIST */
+	int warn_mode;          /* CLI_WARN_* */
 	whisker_writer *w;
+	/* operands */
+	const char *subcmd;
+	char **files;
+	int nfiles;
+	/* row engine */
+	cli_sweep sw[CLI_MAX_SWEEPS];
+	int nsweep;
+	unsigned long long shard_k, shard_n; /* 0/0: no sharding */
+	int jobs;
 	/* design parameters given as options, replayed onto each batch row */
 	const char *preset;
 	int medium;             /* -1: not given */
@@ -38,31 +73,17 @@ typedef struct cli {
 
 void cli_init(cli *c, const char *prog);
 
-/* getopt_long table: the common options, prog's own (terminated by a zero
- * entry) and, when with_params, one option per vocabulary parameter.
- * Returns a static array. */
-const struct option *cli_options(const struct option *prog, int with_params);
-
-/* Handle a common or parameter option; returns 1 if handled, 0 if opt is
- * not one of them.  Bad values end the program with exit 64. */
-int cli_option(cli *c, int opt, const char *arg);
-
 /* Apply the preset, medium and parameter options to dsg (source USER). */
 whisker_status cli_apply_design(const cli *c, whisker_design *dsg,
                                 const char *row_preset, whisker_error *err);
 
-/* Parse an option value with a unit into SI; exit 64 with a message on error. */
-double cli_quantity(const cli *c, const char *optname, const char *arg,
-                    const char *si_unit);
-
 /* Help text pieces. */
-void cli_help_common(FILE *f);
-void cli_help_params(FILE *f);
 void cli_version(const cli *c);
 
-/* "prog: message" on standard error, then exit(64) with a --help hint. */
-void cli_usage(const cli *c, const char *fmt, ...)
-	__attribute__((format(printf, 2, 3), noreturn));
+/* Was parameter NAME given as an option? */
+int cli_given(const cli *c, const char *name);
+/* Print a usage error "prog: message (try 'prog --help')"; returns 64. */
+int cli_usage_fail(const cli *c, const whisker_error *err);
 /* Print err as "prog: file:line: column "x": msg" and return the exit code
  * of st; discards a pending -o output. */
 int cli_fail(cli *c, whisker_status st, const whisker_error *err);

@@ -3,8 +3,7 @@
  * (sigma, fd, zeta, B, K_dyn / J_eff from a ring-down), `module` (both),
  * `n` (boundary constant across modules).  Thin front end: columns are
  * read with whisker_csv_*, the fits are libwhisker's. */
-#include "whisker.h"
-#include "common.h"
+#include "frame.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -22,21 +21,23 @@
 enum { OPT_ARM = CLI_OPT_PROG, OPT_FROM, OPT_TO, OPT_STIFF, OPT_UJ, OPT_UK, OPT_NODRIFT,
        OPT_NOINT, OPT_SIGNAL, OPT_ANGLE, OPT_SCALEF, OPT_IMPULSEF, OPT_PLOT };
 
-static const struct option prog_opts[] = {
-	{ "arm", required_argument, NULL, OPT_ARM },
-	{ "from", required_argument, NULL, OPT_FROM },
-	{ "to", required_argument, NULL, OPT_TO },
-	{ "stiffness", required_argument, NULL, OPT_STIFF },
-	{ "u-inertia", required_argument, NULL, OPT_UJ },
-	{ "u-stiffness", required_argument, NULL, OPT_UK },
-	{ "no-drift", no_argument, NULL, OPT_NODRIFT },
-	{ "no-intercept", no_argument, NULL, OPT_NOINT },
-	{ "signal", required_argument, NULL, OPT_SIGNAL },
-	{ "angle-column", required_argument, NULL, OPT_ANGLE },
-	{ "scale", required_argument, NULL, OPT_SCALEF },
-	{ "impulse", required_argument, NULL, OPT_IMPULSEF },
-	{ "plot", required_argument, NULL, OPT_PLOT },
-	{ 0, 0, 0, 0 }
+static const cli_opt prog_opts[] = {
+	{ "arm", OPT_ARM, CLI_ARG_REQ, "LENGTH", "m", "moment arm of the scale reading (default 0.17)", "Fit options" },
+	{ "from", OPT_FROM, CLI_ARG_REQ, "TIME", "s", "start of the ring-down window (default: the free\n"
+	  "decay after the largest excursion)", NULL },
+	{ "to", OPT_TO, CLI_ARG_REQ, "TIME", "s", "end of the ring-down window (default: the end)", NULL },
+	{ "stiffness", OPT_STIFF, CLI_ARG_REQ, "K", "N m/rad", "static stiffness for J_eff = K/(wd^2+sigma^2)", NULL },
+	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness", NULL },
+	{ "u-inertia", OPT_UJ, CLI_ARG_REQ, "U", "kg m2", "standard uncertainty of --inertia", NULL },
+	{ "no-drift", OPT_NODRIFT, CLI_ARG_NONE, NULL, NULL, "do not fit a linear drift", NULL },
+	{ "no-intercept", OPT_NOINT, CLI_ARG_NONE, NULL, NULL, "scale: report K of T = K theta (default T = K theta + T0)", NULL },
+	{ "signal", OPT_SIGNAL, CLI_ARG_REQ, "COL", NULL, "ring-down signal column (default theta, x or v)", NULL },
+	{ "angle-column", OPT_ANGLE, CLI_ARG_REQ, "COL", NULL, "scale angle column (default angle)", NULL },
+	{ "scale", OPT_SCALEF, CLI_ARG_REQ, "FILE", NULL, "the scale log of `module'", NULL },
+	{ "impulse", OPT_IMPULSEF, CLI_ARG_REQ, "FILE", NULL, "the ring-down log of `module'", NULL },
+	{ "plot", OPT_PLOT, CLI_ARG_REQ, "FILE", NULL, "draw data, fit and residuals with gnuplot into FILE\n"
+	  "(.png or .svg; scale, impulse or module, one input)", NULL },
+	{ NULL, 0, 0, NULL, NULL, NULL, NULL }
 };
 
 typedef struct {
@@ -45,103 +46,87 @@ typedef struct {
 	double arm, from, to, K, uK, uJ;
 	int drift, intercept;
 	const char *signal, *angle_col, *scale_file, *impulse_file, *plot;
-	int plot_svg;
 	char **files;
 	int nfiles;
 } options;
 
-static void help(void)
+static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 {
-	printf("Usage: whisker-fit scale   [OPTIONS] [FILE...]   stiffness from scale logs\n"
-	       "       whisker-fit impulse [OPTIONS] [FILE...]   damping, frequency, inertia from ring-downs\n"
-	       "       whisker-fit module  --scale S.csv --impulse I.csv [OPTIONS]   both, one module\n"
-	       "       whisker-fit n       [OPTIONS] [FILE...]   boundary constant n across modules\n"
-	       "FILE is a CSV log; none or - reads standard input.\n\n"
-	       "Fit options:\n"
-	       "      --arm LENGTH       moment arm of the scale reading (m; default 0.17)\n"
-	       "      --from TIME, --to TIME   ring-down window (s; default: the free decay\n"
-	       "                         after the largest excursion, to the end)\n"
-	       "      --stiffness K      static stiffness for J_eff = K/(wd^2+sigma^2) (N m/rad)\n"
-	       "      --u-stiffness U, --u-inertia U   their standard uncertainties\n"
-	       "      --no-drift         do not fit a linear drift\n"
-	       "      --no-intercept     scale: report K of T = K theta (default T = K theta + T0)\n"
-	       "      --signal COL       ring-down signal column (default theta, x or v)\n"
-	       "      --angle-column COL scale angle column (default angle)\n"
-	       "      --scale FILE, --impulse FILE   inputs of `module`\n"
-	       "      --plot FILE        draw data, fit and residuals with gnuplot into FILE\n"
-	       "                         (.png or .svg; scale, impulse or module, one input)\n\n");
-	cli_help_params(stdout);
-	putchar('\n');
-	cli_help_common(stdout);
-	printf("\nExit status: 0 ok, 1 no solution / fit did not converge / warning under\n"
-	       "--strict, 64 usage, 65 bad data, 66 cannot open input, 69 gnuplot (--plot)\n"
-	       "not found, 70 gnuplot failed, 73 cannot create output, 74 I/O error.\n"
-	       "See whisker-fit(1).\n");
+	options *o = ctx;
+	switch (key) {
+	case OPT_ARM: return cli_value(c, "arm", arg, "m", &o->arm);
+	case OPT_FROM: return cli_value(c, "from", arg, "s", &o->from);
+	case OPT_TO: return cli_value(c, "to", arg, "s", &o->to);
+	case OPT_STIFF: return cli_value(c, "stiffness", arg, "N m/rad", &o->K);
+	case OPT_UK: return cli_value(c, "u-stiffness", arg, "N m/rad", &o->uK);
+	case OPT_UJ: return cli_value(c, "u-inertia", arg, "kg m2", &o->uJ);
+	case OPT_NODRIFT: o->drift = 0; return WHISKER_OK;
+	case OPT_NOINT: o->intercept = 0; return WHISKER_OK;
+	case OPT_SIGNAL: o->signal = arg; return WHISKER_OK;
+	case OPT_ANGLE: o->angle_col = arg; return WHISKER_OK;
+	case OPT_SCALEF: o->scale_file = arg; return WHISKER_OK;
+	case OPT_IMPULSEF: o->impulse_file = arg; return WHISKER_OK;
+	case OPT_PLOT: o->plot = arg; return cli_plot_check(c, arg);
+	}
+	return cli_bad(c, "unhandled option");
 }
 
-static void parse_options(int argc, char **argv, options *o)
+static void help_tail(FILE *f)
 {
-	const struct option *opts = cli_options(prog_opts, 1);
-	int opt;
+	size_t n;
+	const whisker_column *t;
+	fprintf(f, "Output columns of scale (after file):\n");
+	t = whisker_scale_columns(&n);
+	cli_help_columns(f, t, n);
+	fprintf(f, "Output columns of impulse (after file):\n");
+	t = whisker_rd_columns(&n);
+	cli_help_columns(f, t, n);
+	fprintf(f, "Output columns of module:\n");
+	t = whisker_module_columns(&n);
+	cli_help_columns(f, t, n);
+	fprintf(f, "Output columns of n: module, n_k, u_n_k, n_b, u_n_b, kv_ratio, warnings\n");
+}
 
-	cli_init(&o->c, "whisker-fit");
+static const char *const subcommands[] = { "scale", "impulse", "module", "n", NULL };
+
+static const cli_program program = {
+	.name = "whisker-fit",
+	.usage = "Usage: whisker-fit scale   [OPTIONS] [FILE...]   stiffness from scale logs\n"
+	         "       whisker-fit impulse [OPTIONS] [FILE...]   damping, frequency, inertia from ring-downs\n"
+	         "       whisker-fit module  --scale S.csv --impulse I.csv [OPTIONS]   both, one module\n"
+	         "       whisker-fit n       [OPTIONS] [FILE...]   boundary constant n across modules\n"
+	         "FILE is a CSV log; none or - reads standard input.\n",
+	.opts = prog_opts,
+	.flags = CLI_DESIGN | CLI_SUBCMD,
+	.subcommands = subcommands,
+	.option = option,
+	.help_tail = help_tail,
+	.exit_status = "69 gnuplot (--plot) not found, 70 gnuplot failed",
+	.see_also = "whisker-fit(1)",
+};
+
+static int parse_options(int argc, char **argv, options *o)
+{
+	cli *c = &o->c;
+	whisker_status st = WHISKER_OK;
+	int rc;
+
 	o->arm = 0.17; o->from = o->to = o->K = o->uK = o->uJ = NAN;
 	o->drift = 1; o->intercept = 1;
-	opterr = 0;
-	while ((opt = getopt_long(argc, argv, ":o:", opts, NULL)) != -1) {
-		if (opt == CLI_OPT_HELP) {
-			help();
-			exit(0);
-		}
-		if (opt == '?')
-			cli_usage(&o->c, "unknown option %s", argv[optind - 1]);
-		if (opt == ':')
-			cli_usage(&o->c, "option %s needs a value", argv[optind - 1]);
-		switch (opt) {
-		case OPT_ARM: o->arm = cli_quantity(&o->c, "arm", optarg, "m"); break;
-		case OPT_FROM: o->from = cli_quantity(&o->c, "from", optarg, "s"); break;
-		case OPT_TO: o->to = cli_quantity(&o->c, "to", optarg, "s"); break;
-		case OPT_STIFF: o->K = cli_quantity(&o->c, "stiffness", optarg, "N m/rad"); break;
-		case OPT_UK: o->uK = cli_quantity(&o->c, "u-stiffness", optarg, "N m/rad"); break;
-		case OPT_UJ: o->uJ = cli_quantity(&o->c, "u-inertia", optarg, "kg m2"); break;
-		case OPT_NODRIFT: o->drift = 0; break;
-		case OPT_NOINT: o->intercept = 0; break;
-		case OPT_SIGNAL: o->signal = optarg; break;
-		case OPT_ANGLE: o->angle_col = optarg; break;
-		case OPT_SCALEF: o->scale_file = optarg; break;
-		case OPT_IMPULSEF: o->impulse_file = optarg; break;
-		case OPT_PLOT: o->plot = optarg; break;
-		default:
-			if (!cli_option(&o->c, opt, optarg))
-				cli_usage(&o->c, "unhandled option %s", argv[optind - 1]);
-		}
-	}
-	/* getopt_long permutes: options may come before or after the subcommand */
-	if (optind >= argc)
-		cli_usage(&o->c, "missing subcommand: scale, impulse, module or n");
-	o->cmd = argv[optind++];
-	if (strcmp(o->cmd, "scale") && strcmp(o->cmd, "impulse") && strcmp(o->cmd, "module") &&
-	    strcmp(o->cmd, "n"))
-		cli_usage(&o->c, "unknown subcommand \"%s\": expected scale, impulse, module or n", o->cmd);
-	o->files = argv + optind;
-	o->nfiles = argc - optind;
-	if (o->plot) {
-		const char *dot = strrchr(o->plot, '.');
-		if (strpbrk(o->plot, "'\n\r"))
-			cli_usage(&o->c, "--plot: the file name may not contain a single quote or a line break");
-		if (!dot || (strcasecmp(dot, ".png") && strcasecmp(dot, ".svg")) || dot == o->plot ||
-		    dot[-1] == '/')
-			cli_usage(&o->c, "--plot: \"%s\": the name must end in .png or .svg", o->plot);
-		o->plot_svg = !strcasecmp(dot, ".svg");
-		if (!strcmp(o->cmd, "n"))
-			cli_usage(&o->c, "--plot works with scale, impulse and module, not n");
-		if (o->nfiles > 1)
-			cli_usage(&o->c, "--plot draws one input: give one FILE");
-	}
-	if (!strcmp(o->cmd, "module") && (!o->scale_file || !o->impulse_file || o->nfiles))
-		cli_usage(&o->c, "module needs --scale FILE and --impulse FILE and no other FILE");
-	if (!(o->arm > 0))
-		cli_usage(&o->c, "--arm must be positive");
+	if ((rc = cli_parse(c, &program, o, argc, argv)) >= 0)
+		return rc;
+	o->cmd = c->subcmd;
+	o->files = c->files;
+	o->nfiles = c->nfiles;
+	if (o->plot && !strcmp(o->cmd, "n"))
+		st = cli_bad(c, "--plot works with scale, impulse and module, not n");
+	else if (o->plot && o->nfiles > 1)
+		st = cli_bad(c, "--plot draws one input: give one FILE");
+	else if (!strcmp(o->cmd, "module") && (!o->scale_file || !o->impulse_file || o->nfiles))
+		st = cli_bad(c, "module needs --scale FILE and --impulse FILE and no other FILE");
+	else if (!(o->arm > 0))
+		st = cli_bad(c, "--arm must be positive");
+	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 
 /* ------------------------------------------------------------------ */
@@ -357,31 +342,6 @@ static whisker_status read_scale(options *o, const char *path, cols *k, int *has
 /* At most this many points of a record go into a plot (evenly strided). */
 #define PLOT_MAXPTS 20000
 
-/* A gnuplot single-quoted string: '' stands for ', control characters
- * become '?'. */
-static void gp_str(FILE *f, const char *s)
-{
-	fputc('\'', f);
-	for (; *s; s++) {
-		if (*s == '\'')
-			fputs("''", f);
-		else
-			fputc((unsigned char)*s < 0x20 ? '?' : *s, f);
-	}
-	fputc('\'', f);
-}
-
-static void gp_num(FILE *f, double x)
-{
-	char b[WHISKER_NUMBUF];
-	if (!isfinite(x)) {
-		fputs("NaN", f);
-		return;
-	}
-	whisker_format_double(x, 10, b);
-	fputs(b, f);
-}
-
 static void plot_scale(FILE *f, const cols *k, const whisker_scale_fit *s, int intercept)
 {
 	double K = s->K, T0 = intercept ? s->T0 : 0;
@@ -445,204 +405,36 @@ static void plot_rd_cmds(FILE *f, const whisker_rd_fit *r)
 	      "plot $rfit using 1:3 with lines lc rgb 'gray40', 0 with lines lc rgb 'black'\n", f);
 }
 
-/* A temporary name beside path, created (0600, then the mode of a new
- * file); NULL and errno on failure. */
-static char *plot_temp(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-	size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
-	size_t len = strlen(path) + 16;
-	char *t = malloc(len);
-	if (!t)
-		return NULL;
-	snprintf(t, len, "%.*s.%s.XXXXXX", (int)dlen, path, path + dlen);
-	int fd = mkstemp(t);
-	if (fd < 0) {
-		int e = errno;
-		free(t);
-		errno = e;
-		return NULL;
-	}
-	mode_t mask = umask(0);
-	umask(mask);
-	if (fchmod(fd, 0666 & ~mask) != 0) { /* best effort */ }
-	close(fd);
-	return t;
-}
-
-/* Run gnuplot on script (which writes tmp); rename tmp over o->plot on
- * success.  Returns 0, or an exit code after printing one line. */
-static int gnuplot_run(options *o, const char *tmp, const char *script, size_t len)
-{
-	int in[2], ex[2], e = 0;
-	FILE *errf = tmpfile();
-	if (!errf || pipe(in) || pipe(ex)) {
-		cli_errorf(&o->c, "--plot: cannot start gnuplot: %s", strerror(errno));
-		if (errf)
-			fclose(errf);
-		return EX_OSERR;
-	}
-	fcntl(in[1], F_SETFD, FD_CLOEXEC);
-	fcntl(ex[0], F_SETFD, FD_CLOEXEC);
-	fcntl(ex[1], F_SETFD, FD_CLOEXEC);
-	fflush(stderr);
-	pid_t pid = fork();
-	if (pid < 0) {
-		cli_errorf(&o->c, "--plot: cannot start gnuplot: %s", strerror(errno));
-		close(in[0]); close(in[1]); close(ex[0]); close(ex[1]);
-		fclose(errf);
-		return EX_OSERR;
-	}
-	if (pid == 0) {
-		/* gnuplot's own output and messages never reach our stdout */
-		char *const argv[] = { "gnuplot", "-d", NULL };
-		dup2(in[0], 0);
-		dup2(fileno(errf), 1);
-		dup2(fileno(errf), 2);
-		execvp("gnuplot", argv);
-		e = errno;
-		if (write(ex[1], &e, sizeof e) < 0) { /* nothing more to do */ }
-		_exit(127);
-	}
-	close(in[0]);
-	close(ex[1]);
-	ssize_t got;
-	while ((got = read(ex[0], &e, sizeof e)) < 0 && errno == EINTR)
-		;
-	close(ex[0]);
-	int status = 0, rc = 0;
-	if (got == (ssize_t)sizeof e) {
-		close(in[1]);
-		waitpid(pid, &status, 0);
-		if (e == ENOENT)
-			cli_errorf(&o->c, "--plot needs gnuplot, which is not on PATH (Debian: apt-get install gnuplot-nox)");
-		else
-			cli_errorf(&o->c, "--plot: cannot run gnuplot: %s", strerror(e));
-		fclose(errf);
-		return EX_UNAVAILABLE;
-	}
-	/* gnuplot may stop reading (an error in the script): no SIGPIPE */
-	struct sigaction ign, old;
-	memset(&ign, 0, sizeof ign);
-	ign.sa_handler = SIG_IGN;
-	sigaction(SIGPIPE, &ign, &old);
-	for (size_t off = 0; off < len;) {
-		ssize_t w = write(in[1], script + off, len - off);
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0)
-			break;
-		off += (size_t)w;
-	}
-	close(in[1]);
-	sigaction(SIGPIPE, &old, NULL);
-	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
-		;
-	struct stat sb;
-	if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || stat(tmp, &sb) || sb.st_size == 0) {
-		char line[300] = "";
-		rewind(errf);
-		while (fgets(line, sizeof line, errf) && strspn(line, " \t\n^") == strlen(line))
-			;
-		line[strcspn(line, "\n")] = '\0';
-		if (WIFEXITED(status))
-			cli_errorf(&o->c, "--plot: gnuplot failed (exit %d)%s%s", WEXITSTATUS(status),
-			           line[0] ? ": " : "", line);
-		else
-			cli_errorf(&o->c, "--plot: gnuplot killed by signal %d", WTERMSIG(status));
-		rc = EX_SOFTWARE;
-	} else if (rename(tmp, o->plot) != 0) {
-		cli_errorf(&o->c, "cannot create %s: %s", o->plot, strerror(errno));
-		rc = EX_CANTCREAT;
-	}
-	fclose(errf);
-	return rc;
-}
-
-/* Draw the scale fit (s, ks), the ring-down fit (r, kr) or both. */
+/* Draw the scale fit (s, ks), the ring-down fit (r, kr) or both into
+ * --plot; returns 0 or the exit code (message printed, output discarded). */
 static int make_plot(options *o, const char *title, const cols *ks, const whisker_scale_fit *s,
                      const cols *kr, const whisker_rd_fit *r)
 {
-	char *tmp = plot_temp(o->plot);
-	if (!tmp) {
-		cli_errorf(&o->c, "cannot create %s: %s", o->plot, strerror(errno));
-		return EX_CANTCREAT;
-	}
-	char *script = NULL;
-	size_t len = 0;
-	FILE *f = open_memstream(&script, &len);
-	if (!f) {
-		unlink(tmp);
-		free(tmp);
-		cli_errorf(&o->c, "--plot: out of memory");
-		return EX_OSERR;
-	}
+	cli_plot P;
+	whisker_error err;
 	int two = s && r;
-	fprintf(f, "set terminal %s size %d,%d noenhanced font ',10'\nset output ",
-	        o->plot_svg ? "svg dynamic" : "pngcairo", two ? 1200 : 900, two ? 800 : 720);
-	gp_str(f, tmp);
-	fputs("\nset encoding utf8\nset grid\n", f);
+	whisker_status st = cli_plot_begin(&P, o->plot, two ? 1200 : 900, two ? 800 : 720, &err);
+
+	if (st)
+		return cli_fail(&o->c, st, &err);
 	if (s)
-		plot_scale(f, ks, s, o->intercept);
+		plot_scale(P.f, ks, s, o->intercept);
 	if (r)
-		plot_rd(f, kr, r);
-	fprintf(f, "set multiplot layout 2,%d columnsfirst title ", two ? 2 : 1);
-	gp_str(f, title);
-	fputc('\n', f);
+		plot_rd(P.f, kr, r);
+	fprintf(P.f, "set multiplot layout 2,%d columnsfirst title ", two ? 2 : 1);
+	gp_str(P.f, title);
+	fputc('\n', P.f);
 	if (s)
-		plot_scale_cmds(f, s);
+		plot_scale_cmds(P.f, s);
 	if (r)
-		plot_rd_cmds(f, r);
-	fputs("unset multiplot\nunset output\n", f);
-	int bad = ferror(f);
-	fclose(f);
-	int rc = bad ? (cli_errorf(&o->c, "--plot: out of memory"), EX_OSERR) :
-	         gnuplot_run(o, tmp, script, len);
-	if (rc)
-		unlink(tmp);
-	free(script);
-	free(tmp);
-	return rc;
+		plot_rd_cmds(P.f, r);
+	st = cli_plot_end(&P, &err);
+	return st ? cli_fail(&o->c, st, &err) : 0;
 }
 
 /* ------------------------------------------------------------------ */
 /* Subcommands                                                         */
 /* ------------------------------------------------------------------ */
-
-static int strict_check(options *o, const whisker_warnings *w, const char *where)
-{
-	if (!w->mask)
-		return 0;
-	if (o->c.strict) {
-		whisker_error e;
-		int code = 1;
-		while (!(w->mask & (1u << code)))
-			code++;
-		whisker_fail(&e, WHISKER_ENOSOLUTION, NULL, 0, NULL, "%s: --strict: warning W%02d: %s",
-		             where, code, w->text[code]);
-		return cli_fail(&o->c, WHISKER_ENOSOLUTION, &e);
-	}
-	cli_warnings(&o->c, w, where);
-	return 0;
-}
-
-/* A failed --plot: discard the pending output, return the code. */
-static int plot_failed(options *o, int rc)
-{
-	if (o->c.w) {
-		whisker_writer_close(o->c.w, 0, NULL);
-		o->c.w = NULL;
-	}
-	return rc;
-}
-
-static void num(whisker_writer *w, double x)
-{
-	if (isfinite(x))
-		whisker_writer_num(w, x);
-	else
-		whisker_writer_null(w);
-}
 
 static whisker_status design(options *o, whisker_design *d, whisker_error *err)
 {
@@ -650,20 +442,31 @@ static whisker_status design(options *o, whisker_design *d, whisker_error *err)
 	return cli_apply_design(&o->c, d, NULL, err);
 }
 
-static int given(const cli *c, const char *name)
+/* A fit's output row: the file, then the result's table. */
+enum { SLOT_FILE = 1, SLOT_FIT = 2 };
+
+typedef struct {
+	const char *file;
+} file_rec;
+
+static whisker_status open_fit_output(options *o, cli_layout *L, const whisker_column *t,
+                                      size_t n, int with_file, whisker_error *err)
 {
-	long id = whisker_param_lookup(name);
-	for (size_t k = 0; k < c->nset; k++)
-		if ((long)c->set_id[k] == id)
-			return 1;
-	return 0;
+	static const whisker_column fcol = { "file", NULL, "the input file", WHISKER_COL_STRP, 0, 0, NULL };
+	whisker_status st = with_file ? cli_layout_add(L, &fcol, 1, SLOT_FILE) : WHISKER_OK;
+	if (!st)
+		st = cli_layout_add(L, t, n, SLOT_FIT);
+	return st ? whisker_fail(err, st, NULL, 0, NULL, "out of memory") : cli_layout_open(&o->c, L, err);
 }
 
-static const char *const scale_cols[] = {
-	"file", "K", "u_K", "k1", "u_k1", "T0", "u_T0", "t_T0", "r2", "K_load", "u_K_load",
-	"K_unload", "u_K_unload", "hysteresis", "linearity", "angle_min", "angle_max", "n", "u_n",
-	"warnings"
-};
+static whisker_status write_fit(options *o, const cli_layout *L, const char *file, const void *fit,
+                                whisker_error *err)
+{
+	file_rec fr = { file };
+	const void *recs[CLI_SLOT_MAX] = { NULL, &fr, fit };
+	cli_layout_write(L, o->c.w, recs);
+	return whisker_writer_endrow(o->c.w, err);
+}
 
 static void scale_opts(const whisker_design *d, const options *o, whisker_scale_opts *so)
 {
@@ -673,20 +476,6 @@ static void scale_opts(const whisker_design *d, const options *o, whisker_scale_
 	so->E1 = d->memb.E1;
 	so->D = d->geom.D;
 	so->h = d->geom.h;
-}
-
-static void write_scale(whisker_writer *w, const char *path, const whisker_scale_fit *s)
-{
-	char codes[256];
-	whisker_writer_str(w, path);
-	num(w, s->K); num(w, s->u_K); num(w, s->k1); num(w, s->u_k1);
-	num(w, s->T0); num(w, s->u_T0); num(w, s->t_T0); num(w, s->r2);
-	num(w, s->has_branches ? s->load.K : NAN); num(w, s->has_branches ? s->load.u_K : NAN);
-	num(w, s->has_branches ? s->unload.K : NAN); num(w, s->has_branches ? s->unload.u_K : NAN);
-	num(w, s->hyst_pct); num(w, s->lin_pct); num(w, s->angle_min); num(w, s->angle_max);
-	num(w, s->n); num(w, s->u_n);
-	whisker_warnings_codes(&s->warn, codes, sizeof codes);
-	whisker_writer_str(w, codes);
 }
 
 /* Read and fit one scale log; k keeps the data (caller frees). */
@@ -704,45 +493,6 @@ static whisker_status fit_scale_file(options *o, const whisker_design *d, const 
 	return st;
 }
 
-static int run_scale(options *o)
-{
-	whisker_design d;
-	whisker_error err;
-	whisker_status st = design(o, &d, &err);
-	const char *stdin_only[] = { "-" };
-	char **files = o->nfiles ? o->files : (char **)stdin_only;
-	int nf = o->nfiles ? o->nfiles : 1;
-	if (st)
-		return cli_fail(&o->c, st, &err);
-	if (!given(&o->c, "modulus") && !o->c.preset)
-		d.memb.E1 = NAN;
-	st = cli_open_output(&o->c, sizeof scale_cols / sizeof *scale_cols, scale_cols, &err);
-	for (int i = 0; i < nf && !st; i++) {
-		whisker_scale_fit s;
-		cols k = { 0 };
-		whisker_error_clear(&err);
-		st = fit_scale_file(o, &d, files[i], &k, &s, &err);
-		int rc = st ? 0 : strict_check(o, &s.warn, k.path);
-		if (!st && !rc && o->plot && (rc = make_plot(o, k.path, &k, &s, NULL, NULL)))
-			rc = plot_failed(o, rc);
-		cols_free(&k);
-		if (st)
-			break;
-		if (rc)
-			return rc;
-		write_scale(o->c.w, files[i], &s);
-		st = whisker_writer_endrow(o->c.w, &err);
-	}
-	return cli_finish(&o->c, st, &err);
-}
-
-static const char *const rd_cols[] = {
-	"file", "model", "sigma", "u_sigma", "fd", "u_fd", "fn", "u_fn", "zeta", "u_zeta", "Q", "u_Q",
-	"logdec", "u_logdec", "ts", "u_ts", "ts_eps", "cycles", "peaks", "rms", "r2", "t_from", "t_to",
-	"samples", "clipped", "J", "B", "u_B", "b1", "u_b1", "K_dyn", "u_K_dyn", "J_eff", "u_J_eff",
-	"warnings"
-};
-
 static void rd_opts(options *o, const whisker_design *d, whisker_rd_opts *ro)
 {
 	whisker_rd_defaults(ro);
@@ -753,16 +503,16 @@ static void rd_opts(options *o, const whisker_design *d, whisker_rd_opts *ro)
 	ro->b2ell2 = d->sens.b2 * d->geom.ell * d->geom.ell;
 	ro->K = o->K;
 	ro->u_K = o->uK;
-	if (given(&o->c, "inertia")) {
+	if (cli_given(&o->c, "inertia")) {
 		ro->J = d->J;
 	} else {
 		ro->J = whisker_inertia_geometry(d);
 		/* geometry from a preset or options counts as given; W12 otherwise */
-		ro->J_from_geometry = !o->c.preset && !given(&o->c, "whisker-diameter") &&
-		                      !given(&o->c, "length");
+		ro->J_from_geometry = !o->c.preset && !cli_given(&o->c, "whisker-diameter") &&
+		                      !cli_given(&o->c, "length");
 	}
 	ro->u_J = o->uJ;
-	ro->medium_known = o->c.medium >= 0 || given(&o->c, "inertia");
+	ro->medium_known = o->c.medium >= 0 || cli_given(&o->c, "inertia");
 }
 
 /* Read and fit one ring-down; k keeps the data (caller frees). */
@@ -777,24 +527,8 @@ static whisker_status fit_rd_file(options *o, const whisker_rd_opts *ro, const c
 	return st;
 }
 
-static void write_rd(whisker_writer *w, const char *path, const whisker_rd_fit *r)
-{
-	char codes[256];
-	whisker_writer_str(w, path);
-	whisker_writer_str(w, r->model == WHISKER_RD_OSCILLATING ? "oscillating" : "exponential");
-	num(w, r->sigma); num(w, r->u_sigma); num(w, r->fd); num(w, r->u_fd);
-	num(w, r->fn); num(w, r->u_fn); num(w, r->zeta); num(w, r->u_zeta);
-	num(w, r->Q); num(w, r->u_Q); num(w, r->logdec); num(w, r->u_logdec);
-	num(w, r->ts); num(w, r->u_ts); num(w, r->ts_eps); num(w, r->cycles);
-	num(w, r->peaks); num(w, r->rms); num(w, r->r2); num(w, r->t0); num(w, r->t1);
-	num(w, (double)r->n_used); num(w, (double)r->n_clipped);
-	num(w, r->J); num(w, r->B); num(w, r->u_B); num(w, r->b1); num(w, r->u_b1);
-	num(w, r->K_dyn); num(w, r->u_K_dyn); num(w, r->J_eff); num(w, r->u_J_eff);
-	whisker_warnings_codes(&r->warn, codes, sizeof codes);
-	whisker_writer_str(w, codes);
-}
-
-static int run_impulse(options *o)
+/* scale and impulse: one row per file */
+static int run_files(options *o, int scale)
 {
 	whisker_design d;
 	whisker_error err;
@@ -802,35 +536,38 @@ static int run_impulse(options *o)
 	whisker_status st = design(o, &d, &err);
 	const char *stdin_only[] = { "-" };
 	char **files = o->nfiles ? o->files : (char **)stdin_only;
-	int nf = o->nfiles ? o->nfiles : 1;
+	int nf = o->nfiles ? o->nfiles : 1, rc = 0;
+	cli_layout L;
+	size_t n;
+
 	if (st)
 		return cli_fail(&o->c, st, &err);
+	if (scale && !cli_given(&o->c, "modulus") && !o->c.preset)
+		d.memb.E1 = NAN;
 	rd_opts(o, &d, &ro);
-	st = cli_open_output(&o->c, sizeof rd_cols / sizeof *rd_cols, rd_cols, &err);
-	for (int i = 0; i < nf && !st; i++) {
+	cli_layout_init(&L);
+	const whisker_column *t = scale ? whisker_scale_columns(&n) : whisker_rd_columns(&n);
+	st = open_fit_output(o, &L, t, n, 1, &err);
+	for (int i = 0; i < nf && !st && !rc; i++) {
+		whisker_scale_fit s;
 		whisker_rd_fit r;
 		cols k = { 0 };
 		whisker_error_clear(&err);
-		st = fit_rd_file(o, &ro, files[i], &k, &r, &err);
-		int rc = st ? 0 : strict_check(o, &r.warn, k.path);
-		if (!st && !rc && o->plot && (rc = make_plot(o, k.path, NULL, NULL, &k, &r)))
-			rc = plot_failed(o, rc);
+		st = scale ? fit_scale_file(o, &d, files[i], &k, &s, &err) :
+		     fit_rd_file(o, &ro, files[i], &k, &r, &err);
+		if (!st)
+			rc = cli_check_warnings(&o->c, scale ? &s.warn : &r.warn, k.path);
+		if (!st && !rc && o->plot)
+			rc = scale ? make_plot(o, k.path, &k, &s, NULL, NULL) : make_plot(o, k.path, NULL, NULL, &k, &r);
 		cols_free(&k);
-		if (st)
-			break;
-		if (rc)
-			return rc;
-		write_rd(o->c.w, files[i], &r);
-		st = whisker_writer_endrow(o->c.w, &err);
+		if (!st && !rc)
+			st = write_fit(o, &L, files[i], scale ? (const void *)&s : (const void *)&r, &err);
 	}
-	return cli_finish(&o->c, st, &err);
+	if (!rc)
+		rc = cli_finish(&o->c, st, &err);
+	cli_layout_free(&L);
+	return rc;
 }
-
-static const char *const mod_cols[] = {
-	"K", "u_K", "k1", "u_k1", "sigma", "u_sigma", "fd", "u_fd", "zeta", "u_zeta", "J_eff",
-	"u_J_eff", "B", "u_B", "b1", "u_b1", "J", "J_ratio", "u_J_ratio", "K_dyn", "u_K_dyn",
-	"z_K", "fr", "n", "u_n", "warnings"
-};
 
 static int run_module(options *o)
 {
@@ -841,13 +578,16 @@ static int run_module(options *o)
 	whisker_rd_fit r;
 	whisker_module_fit m;
 	cols ks = { 0 }, kr = { 0 };
+	cli_layout L;
 	int rc = 0;
+	size_t n;
 	whisker_status st = design(o, &d, &err);
 	if (st)
 		return cli_fail(&o->c, st, &err);
-	if (!given(&o->c, "modulus") && !o->c.preset)
+	if (!cli_given(&o->c, "modulus") && !o->c.preset)
 		d.memb.E1 = NAN;
 	whisker_error_clear(&err);
+	cli_layout_init(&L);
 	st = fit_scale_file(o, &d, o->scale_file, &ks, &s, &err);
 	if (!st) {
 		rd_opts(o, &d, &ro);
@@ -863,15 +603,15 @@ static int run_module(options *o)
 		rc = cli_fail(&o->c, st, &err);
 		goto out;
 	}
-	whisker_warnings all = m.warn;
+	/* the module's warnings, then those of the two fits it does not repeat */
 	for (int c = 1; c < WHISKER_NWARN; c++) {
 		const whisker_warnings *src[2] = { &s.warn, &r.warn };
 		for (int j = 0; j < 2; j++)
-			if ((src[j]->mask & (1u << c)) && !(all.mask & (1u << c)))
-				whisker_warn(&all, c, (src[j]->severe >> c) & 1, "%s: %s",
+			if ((src[j]->mask & (1u << c)) && !(m.warn.mask & (1u << c)))
+				whisker_warn(&m.warn, c, (src[j]->severe >> c) & 1, "%s: %s",
 				             j ? "impulse" : "scale", src[j]->text[c]);
 	}
-	if ((rc = strict_check(o, &all, "module")))
+	if ((rc = cli_check_warnings(&o->c, &m.warn, "module")))
 		goto out;
 	if (o->plot) {
 		char title[600];
@@ -879,22 +619,13 @@ static int run_module(options *o)
 		if ((rc = make_plot(o, title, &ks, &s, &kr, &r)))
 			goto out;
 	}
-	st = cli_open_output(&o->c, sizeof mod_cols / sizeof *mod_cols, mod_cols, &err);
-	if (!st) {
-		whisker_writer *w = o->c.w;
-		char codes[256];
-		num(w, m.K); num(w, m.u_K); num(w, m.k1); num(w, m.u_k1);
-		num(w, m.sigma); num(w, m.u_sigma); num(w, m.fd); num(w, m.u_fd);
-		num(w, m.zeta); num(w, m.u_zeta); num(w, m.J_eff); num(w, m.u_J_eff);
-		num(w, m.B); num(w, m.u_B); num(w, m.b1); num(w, m.u_b1);
-		num(w, m.J_geom); num(w, m.ratio); num(w, m.u_ratio); num(w, m.K_dyn); num(w, m.u_K_dyn);
-		num(w, m.z_K); num(w, m.fr); num(w, m.n); num(w, m.u_n);
-		whisker_warnings_codes(&all, codes, sizeof codes);
-		whisker_writer_str(w, codes);
-		st = whisker_writer_endrow(w, &err);
-	}
+	const whisker_column *t = whisker_module_columns(&n);
+	st = open_fit_output(o, &L, t, n, 0, &err);
+	if (!st)
+		st = write_fit(o, &L, NULL, &m, &err);
 	rc = cli_finish(&o->c, st, &err);
 out:
+	cli_layout_free(&L);
 	cols_free(&ks);
 	cols_free(&kr);
 	return rc;
@@ -1004,30 +735,40 @@ static int run_n(options *o)
 		}
 	}
 	int rc = 0;
-	if (!st && (rc = strict_check(o, &f.warn, "n")))
+	if (!st && (rc = cli_check_warnings(&o->c, &f.warn, "n")))
 		goto out;
-	static const char *const cols_n[] = { "module", "n_k", "u_n_k", "n_b", "u_n_b", "kv_ratio", "warnings" };
+	/* one row per module, then the pooled one */
+	typedef struct { const char *module; double n_k, u_n_k, n_b, u_n_b, kv; whisker_warnings w; } n_out;
+	static const whisker_column ncols[] = {
+		{ "module", NULL, "module name, or pooled", WHISKER_COL_STRP, offsetof(n_out, module), 0, NULL },
+		{ "n_k", "1", "n from k1 and the modulus", WHISKER_COL_NUM, offsetof(n_out, n_k), 0, NULL },
+		{ "u_n_k", "1", "standard uncertainty of n_k", WHISKER_COL_NUM, offsetof(n_out, u_n_k), 0, NULL },
+		{ "n_b", "1", "n from b1 and the viscosity", WHISKER_COL_NUM, offsetof(n_out, n_b), 0, NULL },
+		{ "u_n_b", "1", "standard uncertainty of n_b", WHISKER_COL_NUM, offsetof(n_out, u_n_b), 0, NULL },
+		{ "kv_ratio", "1", "(b1/k1)/(viscosity/modulus)", WHISKER_COL_NUM, offsetof(n_out, kv), 0, NULL },
+		{ "warnings", NULL, "warning codes", WHISKER_COL_WARN, offsetof(n_out, w), 0, NULL },
+	};
+	cli_layout L;
+	cli_layout_init(&L);
 	if (!st)
-		st = cli_open_output(&o->c, 7, cols_n, &err);
+		st = cli_layout_add(&L, ncols, sizeof ncols / sizeof ncols[0], 1);
+	if (!st)
+		st = cli_layout_open(&o->c, &L, &err);
 	for (size_t i = 0; !st && i <= m; i++) {
-		whisker_writer *w = o->c.w;
-		char codes[256];
+		n_out r = { "pooled", f.n_k_pooled, f.u_n_k, f.n_b_pooled, f.u_n_b, NAN, f.warn };
+		const void *recs[CLI_SLOT_MAX] = { NULL, &r };
 		if (i < m) {
-			whisker_writer_str(w, src[i].name);
-			num(w, nk[i]); whisker_writer_null(w); num(w, nb[i]); whisker_writer_null(w);
-			num(w, kv[i]);
+			r = (n_out){ src[i].name, nk[i], NAN, nb[i], NAN, kv[i], { 0 } };
+			r.w.notext = 1;
 			/* this row's share of the pooled W08 */
-			whisker_writer_str(w, fabs(kv[i] - 1) > WHISKER_KV_TOL ? "W08" : "");
-		} else {
-			whisker_writer_str(w, "pooled");
-			num(w, f.n_k_pooled); num(w, f.u_n_k); num(w, f.n_b_pooled); num(w, f.u_n_b);
-			whisker_writer_null(w);
-			whisker_warnings_codes(&f.warn, codes, sizeof codes);
-			whisker_writer_str(w, codes);
+			if (fabs(kv[i] - 1) > WHISKER_KV_TOL)
+				whisker_warn(&r.w, WHISKER_W08, 0, "%s", "");
 		}
-		st = whisker_writer_endrow(w, &err);
+		cli_layout_write(&L, o->c.w, recs);
+		st = whisker_writer_endrow(o->c.w, &err);
 	}
 	rc = cli_finish(&o->c, st, &err);
+	cli_layout_free(&L);
 out:
 	free(rows); free(src); free(nk); free(nb); free(kv);
 	return rc;
@@ -1035,14 +776,13 @@ out:
 
 int main(int argc, char **argv)
 {
-	options o;
+	static options o;
+	int rc;
 
-	memset(&o, 0, sizeof o);
-	parse_options(argc, argv, &o);
-	if (!strcmp(o.cmd, "scale"))
-		return run_scale(&o);
-	if (!strcmp(o.cmd, "impulse"))
-		return run_impulse(&o);
+	if ((rc = parse_options(argc, argv, &o)) >= 0)
+		return rc;
+	if (!strcmp(o.cmd, "scale") || !strcmp(o.cmd, "impulse"))
+		return run_files(&o, !strcmp(o.cmd, "scale"));
 	if (!strcmp(o.cmd, "module"))
 		return run_module(&o);
 	return run_n(&o);

@@ -18,6 +18,7 @@ const char *whisker_strerror(whisker_status st)
 	case WHISKER_EIO: return "input/output error";
 	case WHISKER_ENOMEM: return "out of memory";
 	case WHISKER_EINTERNAL: return "internal error";
+	case WHISKER_EUNAVAILABLE: return "service unavailable";
 	}
 	return "unknown status";
 }
@@ -34,6 +35,7 @@ int whisker_exit_code(whisker_status st)
 	case WHISKER_EIO: return EX_IOERR;
 	case WHISKER_ENOMEM: return EX_OSERR;
 	case WHISKER_EINTERNAL: return EX_SOFTWARE;
+	case WHISKER_EUNAVAILABLE: return EX_UNAVAILABLE;
 	}
 	return EX_SOFTWARE;
 }

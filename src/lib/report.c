@@ -98,3 +98,18 @@ double whisker_output_value(const whisker_prediction *p, size_t i)
 		return NAN;
 	return *(const double *)((const char *)p + outputs[i].offset);
 }
+
+/* The same table as whisker_column rows (built on the first call, which
+ * programs make before they start threads). */
+const whisker_column *whisker_prediction_columns(size_t *n)
+{
+	static whisker_column cols[NOUT];
+
+	if (!cols[0].name)
+		for (size_t i = 0; i < NOUT; i++)
+			cols[i] = (whisker_column){ outputs[i].info.name, outputs[i].info.unit,
+			                            outputs[i].info.help, WHISKER_COL_NUM,
+			                            outputs[i].offset, 0, NULL };
+	*n = NOUT;
+	return cols;
+}

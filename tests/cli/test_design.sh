@@ -146,11 +146,6 @@ rm -f "$T/ll.csv"
 	done
 }
 
-# --help lists every option the man page documents, and the reverse
-"$D" --help >help.txt; ok $? "--help exits 0"
-for o in $(grep -o -- '--[a-z][a-z0-9-]*' help.txt | sort -u); do
-	grep -qF -- "\\-${o#--}" "$WHISKER_TOP/man/whisker-design.1"
-	ok $? "man page documents $o"
-done
+# --help and the man page agree: tests/cli/test_manpages.sh
 "$D" --version | grep -q '^whisker-design (whisker toolkit) [0-9]'; ok $? "--version"
 done_testing

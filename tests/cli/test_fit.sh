@@ -133,15 +133,6 @@ expect_fail 64 "module needs --scale" "module without --impulse" -- "$F" module 
 expect_fail 64 "--arm" "--arm of the wrong dimension" -- "$F" scale --arm 3s "$DATA/scale-ef10.csv"
 expect_fail 64 "unknown option" "unknown option" -- "$F" scale --bogus
 
-# --- --help and the man page agree -----------------------------------------
-"$F" --help >help.txt; ok $? "--help exits 0"
-for o in $(grep -o -- '--[a-z][a-z0-9-]*[a-z0-9]' help.txt | sort -u); do
-	grep -qF -- "\\-${o#--}" "$WHISKER_TOP/man/whisker-fit.1"
-	ok $? "man page documents $o"
-done
-for o in $(grep -o '^\.It Fl \\-[a-z][a-z0-9-]*' "$WHISKER_TOP/man/whisker-fit.1" | sed 's/.*\\-//' | sort -u); do
-	grep -q -- "--$o\\b" help.txt
-	ok $? "--help lists --$o (from the man page)"
-done
+# --help and the man page agree: tests/cli/test_manpages.sh
 "$F" --version | grep -q '^whisker-fit (whisker toolkit) [0-9]'; ok $? "--version"
 done_testing

@@ -1,0 +1,239 @@
+/* layout.c - a program's output columns: tables of whisker_column rows
+ * read from the records of a row, the echoed input columns of a batch
+ * file, --columns (select and order) and --units (unit in the header). */
+#include "frame.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+void cli_layout_init(cli_layout *L)
+{
+	memset(L, 0, sizeof *L);
+}
+
+void cli_layout_free(cli_layout *L)
+{
+	for (size_t i = 0; L->hdr && i < L->nsel; i++)
+		free(L->hdr[i]);
+	free(L->hdr);
+	free(L->sel);
+	free(L->cols);
+	memset(L, 0, sizeof *L);
+}
+
+static cli_outcol *grow(cli_layout *L)
+{
+	if (L->n == L->cap) {
+		size_t cap = L->cap ? 2 * L->cap : 64;
+		cli_outcol *p = realloc(L->cols, cap * sizeof *p);
+		if (!p)
+			return NULL;
+		L->cols = p;
+		L->cap = cap;
+	}
+	memset(&L->cols[L->n], 0, sizeof L->cols[0]);
+	return &L->cols[L->n++];
+}
+
+static whisker_status nomem(void)
+{
+	return WHISKER_ENOMEM;
+}
+
+whisker_status cli_layout_add(cli_layout *L, const whisker_column *t, size_t n, int slot)
+{
+	for (size_t i = 0; i < n; i++) {
+		cli_outcol *o = grow(L);
+		if (!o)
+			return nomem();
+		o->col = t[i];
+		o->slot = slot;
+	}
+	return WHISKER_OK;
+}
+
+whisker_status cli_layout_add1(cli_layout *L, const char *name, const char *unit,
+                               const char *help, whisker_col_kind kind, size_t offset,
+                               int slot)
+{
+	cli_outcol *o = grow(L);
+	if (!o)
+		return nomem();
+	snprintf(o->name, sizeof o->name, "%s", name);
+	o->col = (whisker_column){ NULL, unit, help, kind, offset, 0, NULL };
+	o->slot = slot;
+	return WHISKER_OK;
+}
+
+whisker_status cli_layout_add_input(cli_layout *L, const whisker_csv *csv)
+{
+	for (size_t f = 0; f < whisker_csv_ncols(csv); f++) {
+		cli_outcol *o = grow(L);
+		if (!o)
+			return nomem();
+		/* the raw header cell, unit and all, is echoed as it came */
+		snprintf(o->name, sizeof o->name, "%s", whisker_csv_colraw(csv, f));
+		o->col = (whisker_column){ NULL, NULL, "input column", WHISKER_COL_TEXT, 0, 0, NULL };
+		o->slot = CLI_SLOT_INPUT;
+		o->field = f;
+	}
+	return WHISKER_OK;
+}
+
+static const char *colname(const cli_outcol *o)
+{
+	return o->col.name ? o->col.name : o->name;
+}
+
+/* --columns a,b,c: indices of the named columns, in that order */
+static whisker_status select_columns(cli *c, cli_layout *L, whisker_error *err)
+{
+	char *list = strdup(c->columns), *save = NULL;
+	size_t cap = 8;
+
+	L->sel = malloc(cap * sizeof *L->sel);
+	if (!list || !L->sel) {
+		free(list);
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	}
+	L->nsel = 0;
+	for (char *tok = strtok_r(list, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		size_t i, k;
+		while (*tok == ' ')
+			tok++;
+		for (k = strlen(tok); k && tok[k - 1] == ' '; k--)
+			tok[k - 1] = '\0';
+		for (i = 0; i < L->n && strcasecmp(colname(&L->cols[i]), tok); i++)
+			;
+		if (i == L->n) {
+			const char *near = NULL, **names = malloc((L->n + 1) * sizeof *names);
+			for (size_t j = 0; names && j < L->n; j++)
+				names[j] = colname(&L->cols[j]);
+			if (names)
+				near = cli_nearest(tok, names, L->n);
+			free(names);
+			whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
+			             "--columns: no output column \"%s\"%s%s%s", tok,
+			             near ? "; did you mean \"" : "", near ? near : "", near ? "\"?" : "");
+			free(list);
+			return WHISKER_EUSAGE;
+		}
+		for (k = 0; k < L->nsel; k++)
+			if (L->sel[k] == i) {
+				whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
+				             "--columns: \"%s\" is listed twice", tok);
+				free(list);
+				return WHISKER_EUSAGE;
+			}
+		if (L->nsel == cap) {
+			size_t *p = realloc(L->sel, 2 * cap * sizeof *p);
+			if (!p) {
+				free(list);
+				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+			}
+			L->sel = p;
+			cap *= 2;
+		}
+		L->sel[L->nsel++] = i;
+	}
+	free(list);
+	if (!L->nsel)
+		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "--columns: empty list");
+	return WHISKER_OK;
+}
+
+whisker_status cli_layout_select(cli *c, cli_layout *L, whisker_error *err)
+{
+	whisker_status st;
+
+	free(L->sel);
+	L->sel = NULL;
+	if (c->columns) {
+		if ((st = select_columns(c, L, err)))
+			return st;
+	} else {
+		L->sel = malloc((L->n ? L->n : 1) * sizeof *L->sel);
+		if (!L->sel)
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		for (size_t i = 0; i < L->n; i++)
+			L->sel[i] = i;
+		L->nsel = L->n;
+	}
+	return WHISKER_OK;
+}
+
+whisker_status cli_layout_open(cli *c, cli_layout *L, whisker_error *err)
+{
+	whisker_status st;
+	const char **names;
+
+	if (!L->sel && (st = cli_layout_select(c, L, err)))
+		return st;
+	L->hdr = calloc(L->nsel ? L->nsel : 1, sizeof *L->hdr);
+	names = calloc(L->nsel ? L->nsel : 1, sizeof *names);
+	if (!L->hdr || !names) {
+		free(names);
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	}
+	for (size_t k = 0; k < L->nsel; k++) {
+		const cli_outcol *o = &L->cols[L->sel[k]];
+		whisker_column h = o->col;
+		char buf[160];
+		h.name = colname(o);
+		whisker_column_header(&h, c->units, buf, sizeof buf);
+		if (!(L->hdr[k] = strdup(buf))) {
+			free(names);
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		}
+		names[k] = L->hdr[k];
+	}
+	st = cli_open_output(c, L->nsel, names, err);
+	free(names);
+	return st;
+}
+
+long cli_layout_find(const cli_layout *L, const char *name)
+{
+	for (size_t k = 0; k < L->nsel; k++)
+		if (!strcmp(colname(&L->cols[L->sel[k]]), name))
+			return (long)k;
+	return -1;
+}
+
+void cli_layout_write(const cli_layout *L, whisker_writer *w, const void *const *recs)
+{
+	double v[64];
+	size_t nv = 0;
+
+	for (size_t k = 0; k < L->nsel; k++) {
+		const cli_outcol *o = &L->cols[L->sel[k]];
+		/* runs of numbers go out in one call (the hot path of sweeps) */
+		if (o->slot != CLI_SLOT_INPUT && o->col.kind == WHISKER_COL_NUM && nv < 64) {
+			v[nv++] = whisker_column_value(&o->col, recs[o->slot]);
+			continue;
+		}
+		if (nv) {
+			whisker_writer_nums(w, v, nv);
+			nv = 0;
+		}
+		if (o->slot == CLI_SLOT_INPUT) {
+			const whisker_csv *csv = recs[CLI_SLOT_INPUT];
+			whisker_writer_raw(w, whisker_csv_field(csv, o->field), whisker_csv_field_len(csv, o->field));
+		} else {
+			whisker_writer_column(w, &o->col, recs[o->slot]);
+		}
+	}
+	if (nv)
+		whisker_writer_nums(w, v, nv);
+}
+
+void cli_help_columns(FILE *f, const whisker_column *t, size_t n)
+{
+	for (size_t i = 0; i < n; i++) {
+		fprintf(f, "  %-12s %s", t[i].name, t[i].help);
+		if (t[i].unit && strcmp(t[i].unit, "1"))
+			fprintf(f, " [%s]", t[i].unit);
+		fputc('\n', f);
+	}
+}
