@@ -815,6 +815,123 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   whisker_module_fit *m, whisker_error *err);
 
 
+/* ------------------------------------------------------------------ */
+/* Lab-log reader: named columns in SI, with file lines               */
+/* ------------------------------------------------------------------ */
+
+/*
+ * A lab log (flow, force, scale, bench, tow, ring-down, voltage record) is
+ * a CSV file read with whisker_csv_*: columns are chosen by name, aliases
+ * or a 1-based index, header units are converted to SI, and every sample
+ * keeps its file line for messages.  Whole logs come as arrays
+ * (whisker_log_read); records too large to hold are streamed row by row in
+ * flat memory (whisker_log_open / whisker_log_next).
+ */
+
+/* whisker_log_col.flags */
+#define WHISKER_LOG_TEXT      1u /* keep the cell as text (or give it to parse) */
+#define WHISKER_LOG_EMPTY_NAN 2u /* an empty cell is NAN (absent), not an error */
+
+/* One wanted column. */
+typedef struct {
+	const char *name;            /* "t", "U", "load" (case-insensitive)      */
+	const char *const *aliases;  /* NULL-terminated other names: "time"; NULL */
+	const char *si_unit;         /* "s", "m/s", "V": header units converted;
+	                              * NULL: numbers as written (any unit)      */
+	int required;                /* 0: optional (column -1 when absent)      */
+	const char *override;        /* the user's choice, a name or a 1-based
+	                              * index ("3"), replacing name and aliases;
+	                              * NULL: none                               */
+	int group;                   /* 1-based index into opts->groups: at most
+	                              * one (or exactly one) column of a group  */
+	unsigned flags;              /* WHISKER_LOG_*                             */
+	/* A text cell to a value (e.g. "load" -> +1); NULL: plain text.  Fail
+	 * with whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "msg"): the
+	 * reader adds file, line and column.  Not called for empty cells. */
+	whisker_status (*parse)(const char *cell, double *value, whisker_error *err);
+} whisker_log_col;
+
+/* Columns that stand for one quantity (scale log: load, force or torque;
+ * ring-down: theta, x or v).  Two present is an error, none present is an
+ * error when required.  Messages: none (whole text) and many (text in
+ * which "%s", at most twice, stands for the two header names); NULL gives
+ * "two NAME columns ("a" and "b"): keep one" and "no NAME column:
+ * expected a, b or c". */
+typedef struct {
+	const char *name;
+	int required;
+	const char *none, *many;
+} whisker_log_group;
+
+/* Time-axis checks on the time column (opts.time). */
+typedef enum {
+	WHISKER_LOG_TIME_NONE = 0,
+	WHISKER_LOG_TIME_INCREASING,    /* strictly: a repeated timestamp fails */
+	WHISKER_LOG_TIME_NONDECREASING  /* repeats allowed, never backwards     */
+} whisker_log_time;
+
+typedef struct {
+	int skip_bad_rows;     /* an empty, non-numeric or unparsable used cell
+	                        * skips its row (counted in skipped) instead of
+	                        * failing; ragged rows and time-axis faults fail */
+	int allow_empty;       /* 0: no data row is an error "no data rows"      */
+	long time;             /* spec index of the time column, -1: none        */
+	whisker_log_time time_check;
+	const whisker_log_group *groups;
+	size_t ngroups;
+} whisker_log_opts;
+
+/* skip_bad_rows 0, allow_empty 0, time -1, no groups. */
+void whisker_log_defaults(whisker_log_opts *o);
+
+/* A log read whole (or, from a stream, its header and counts). */
+typedef struct whisker_log {
+	size_t n;              /* samples (rows kept)                              */
+	size_t ncols;          /* = the number of specs                            */
+	double **col;          /* col[j][i]: spec j, sample i, SI; NULL for an
+	                        * absent column or a text column without parse    */
+	char ***text;          /* text[j][i]: WHISKER_LOG_TEXT columns, else NULL */
+	long *line;            /* file line of each sample                         */
+	long *column;          /* 0-based file column of spec j, -1: absent        */
+	char **header;         /* header name of spec j's column, NULL: absent     */
+	size_t skipped;        /* rows skipped (skip_bad_rows)                     */
+	long header_line;
+	char path[256];        /* as given, "<stdin>" for NULL or "-"              */
+} whisker_log;
+
+/* Read path (NULL or "-": standard input) into out (zeroed first, freed on
+ * failure).  Statuses: WHISKER_ENOINPUT, WHISKER_EDATA (file:line, column:
+ * missing or ambiguous column, wrong unit, bad cell, time axis, no data
+ * rows), WHISKER_EIO, WHISKER_ENOMEM; WHISKER_EUSAGE for a bad override. */
+whisker_status whisker_log_read(const char *path, const whisker_log_col *cols,
+                                size_t ncols, const whisker_log_opts *o,
+                                whisker_log *out, whisker_error *err);
+void whisker_log_free(whisker_log *log);
+
+/* A library error about sample i (err->line = i, 1-based) or about the
+ * whole record (err->line = 0), with no file set: give it the log's path
+ * and the sample's file line (or the header line).  Returns st. */
+whisker_status whisker_log_locate(const whisker_log *log, whisker_status st,
+                                  whisker_error *err);
+
+/* Streaming: one row at a time, memory independent of the length. */
+typedef struct whisker_log_stream whisker_log_stream;
+whisker_status whisker_log_open(whisker_log_stream **s, const char *path,
+                                const whisker_log_col *cols, size_t ncols,
+                                const whisker_log_opts *o, whisker_error *err);
+/* *got = 1 and values[j] for every spec j (SI; NAN for an absent column,
+ * an empty WHISKER_LOG_EMPTY_NAN cell, or plain text), or *got = 0 at the
+ * end.  Skipped rows are not returned. */
+whisker_status whisker_log_next(whisker_log_stream *s, int *got,
+                                double *values, whisker_error *err);
+/* The current row's text of spec j ("" when absent). */
+const char *whisker_log_text(const whisker_log_stream *s, size_t j);
+/* File line of the current row. */
+long whisker_log_line(const whisker_log_stream *s);
+/* Header facts (n counts the rows returned so far; no arrays). */
+const whisker_log *whisker_log_info(const whisker_log_stream *s);
+void whisker_log_close(whisker_log_stream *s);
+
 #ifdef __cplusplus
 }
 #endif
