@@ -148,205 +148,119 @@ static void parse_options(int argc, char **argv, options *o)
 /* Reading columns                                                     */
 /* ------------------------------------------------------------------ */
 
-/* Two columns of one log, the phase of each row and its file line. */
+/* A log as the library read it, its two used columns and the phase of
+ * each row. */
 typedef struct {
+	whisker_log log;
 	double *v[2];
 	int *ph;
-	long *line;
-	size_t n, cap;
-	long hdr;          /* line of the header */
-	char path[256];    /* as whisker_csv_path gives it */
+	size_t n;
+	const char *path;  /* the log's path, for messages and plot titles */
 } cols;
 
 static void cols_free(cols *k)
 {
-	for (int i = 0; i < 2; i++)
-		free(k->v[i]);
+	whisker_log_free(&k->log);
 	free(k->ph);
-	free(k->line);
 	memset(k, 0, sizeof *k);
 }
 
-static whisker_status push(cols *k, const double *x, int ph, long line, whisker_error *err)
+/* Read one log with --skip-bad-rows; its skipped rows join the count. */
+static whisker_status read_log(options *o, const char *path, const whisker_log_col *spec,
+                               size_t nspec, const whisker_log_group *g, size_t ng, cols *k,
+                               whisker_error *err)
 {
-	if (k->n == k->cap) {
-		size_t cap = k->cap ? 2 * k->cap : 1024;
-		for (int i = 0; i < 2; i++) {
-			double *p = realloc(k->v[i], cap * sizeof *p);
-			if (!p)
-				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-			k->v[i] = p;
-		}
-		int *q = realloc(k->ph, cap * sizeof *q);
-		if (q)
-			k->ph = q;
-		long *l = realloc(k->line, cap * sizeof *l);
-		if (l)
-			k->line = l;
-		if (!q || !l)
-			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-		k->cap = cap;
-	}
-	k->v[0][k->n] = x[0];
-	k->v[1][k->n] = x[1];
-	k->ph[k->n] = ph;
-	k->line[k->n] = line;
-	k->n++;
-	return WHISKER_OK;
-}
-
-static long header_line(const whisker_csv *csv)
-{
-	long l = whisker_csv_line(csv);
-	return l > 0 ? l : 1;
-}
-
-/* A library error names a sample (err->line = 1-based index) or the
- * whole record (0): give it the file and the line. */
-static whisker_status locate(const cols *k, whisker_status st, whisker_error *err)
-{
-	if (st && !err->file[0]) {
-		snprintf(err->file, sizeof err->file, "%s", k->path);
-		err->line = err->line > 0 && (size_t)err->line <= k->n ? k->line[err->line - 1] : k->hdr;
+	whisker_log_opts lo;
+	whisker_log_defaults(&lo);
+	lo.skip_bad_rows = o->c.skip_bad;
+	lo.groups = g;
+	lo.ngroups = ng;
+	whisker_status st = whisker_log_read(path, spec, nspec, &lo, &k->log, err);
+	if (!st) {
+		k->n = k->log.n;
+		k->path = k->log.path;
+		o->c.skipped += (long)k->log.skipped;
 	}
 	return st;
-}
-
-/* A bad used cell: an error, or with --skip-bad-rows a skipped row. */
-static int skip_row(options *o, whisker_status *st)
-{
-	if (*st == WHISKER_EDATA && o->c.skip_bad) {
-		o->c.skipped++;
-		*st = WHISKER_OK;
-		return 1;
-	}
-	return 0;
-}
-
-static whisker_status no_rows(const cols *k, whisker_error *err)
-{
-	return whisker_fail(err, WHISKER_EDATA, k->path, k->hdr, NULL, "no data rows");
 }
 
 static const char *const t_alias[] = { "time", NULL };
 static const char *const load_alias[] = { "mass", "weight", NULL };
+static const char *const x_alias[] = { "displacement", NULL };
+static const char *const v_alias[] = { "voltage", NULL };
 
-/* Ring-down: t and the signal. */
+/* Ring-down: t and the signal (--signal, else one of theta, x, v). */
 static whisker_status read_impulse(options *o, const char *path, cols *k, whisker_error *err)
 {
-	whisker_csv *csv;
-	whisker_status st = whisker_csv_open(&csv, path, err);
-	long ct = -1, cy = -1;
-	if (st)
-		return st;
-	snprintf(k->path, sizeof k->path, "%s", whisker_csv_path(csv));
-	k->hdr = header_line(csv);
-	st = whisker_csv_find(csv, "t", t_alias, 1, &ct, err);
-	if (!st && o->signal)
-		st = whisker_csv_find(csv, o->signal, NULL, 1, &cy, err);
-	if (!st && !o->signal) {
-		static const char *const names[] = { "theta", "x", "v" };
-		static const char *const units[] = { "rad", "m", "V" };
-		static const char *const v_alias[] = { "voltage", NULL };
-		static const char *const x_alias[] = { "displacement", NULL };
-		for (int i = 0; i < 3 && !st; i++) {
-			long c2 = -1;
-			st = whisker_csv_find(csv, names[i], i == 2 ? v_alias : i == 1 ? x_alias : NULL, 0, &c2, err);
-			if (!st && c2 >= 0) {
-				if (cy >= 0)
-					st = whisker_fail(err, WHISKER_EDATA, k->path, k->hdr, NULL,
-					                  "two signal columns (\"%s\" and \"%s\"): choose one with --signal",
-					                  whisker_csv_colname(csv, (size_t)cy), whisker_csv_colname(csv, (size_t)c2));
-				cy = c2;
-				if (!st)
-					st = whisker_csv_set_unit(csv, (size_t)c2, units[i], err);
-			}
-		}
-		if (!st && cy < 0)
-			st = whisker_fail(err, WHISKER_EDATA, k->path, k->hdr, NULL,
-			                  "no signal column: expected theta, x or v (or --signal)");
+	static const whisker_log_group sig = {
+		"signal", 1, "no signal column: expected theta, x or v (or --signal)",
+		"two signal columns (\"%s\" and \"%s\"): choose one with --signal"
+	};
+	whisker_log_col c[4] = {
+		{ .name = "t", .aliases = t_alias, .si_unit = "s", .required = 1 },
+		{ .name = "theta", .si_unit = "rad", .group = 1 },
+		{ .name = "x", .aliases = x_alias, .si_unit = "m", .group = 1 },
+		{ .name = "v", .aliases = v_alias, .si_unit = "V", .group = 1 },
+	};
+	if (o->signal) /* any unit: the fit does not depend on it */
+		c[1] = (whisker_log_col){ .name = "signal", .override = o->signal, .required = 1 };
+	whisker_status st = read_log(o, path, c, o->signal ? 2 : 4, &sig, o->signal ? 0 : 1, k, err);
+	if (!st) {
+		k->v[0] = k->log.col[0];
+		for (size_t j = 1; j < k->log.ncols; j++)
+			if (k->log.col[j])
+				k->v[1] = k->log.col[j];
 	}
-	if (!st)
-		st = whisker_csv_set_unit(csv, (size_t)ct, "s", err);
-	while (!st) {
-		int got;
-		double x[2];
-		if ((st = whisker_csv_next(csv, &got, err)) || !got)
-			break;
-		if ((st = whisker_csv_number(csv, (size_t)ct, &x[0], err)) ||
-		    (st = whisker_csv_number(csv, (size_t)cy, &x[1], err))) {
-			if (skip_row(o, &st))
-				continue;
-			break;
-		}
-		st = push(k, x, 0, whisker_csv_line(csv), err);
-	}
-	whisker_csv_close(csv);
-	if (!st && !k->n)
-		st = no_rows(k, err);
 	return st;
+}
+
+/* A scale log's phase cell. */
+static whisker_status phase_cell(const char *f, double *v, whisker_error *err)
+{
+	if (!strcasecmp(f, "load") || !strcasecmp(f, "loading"))
+		*v = WHISKER_PHASE_LOAD;
+	else if (!strcasecmp(f, "unload") || !strcasecmp(f, "unloading"))
+		*v = WHISKER_PHASE_UNLOAD;
+	else
+		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "expected load or unload: \"%s\"", f);
+	return WHISKER_OK;
 }
 
 /* Scale log: angle (rad), torque (N m) from load/force/torque; phase. */
 static whisker_status read_scale(options *o, const char *path, cols *k, int *has_phase,
                                  whisker_error *err)
 {
-	whisker_csv *csv;
-	whisker_status st = whisker_csv_open(&csv, path, err);
-	long ca = -1, cl = -1, cf = -1, cq = -1, cp = -1;
+	static const whisker_log_group rdg = {
+		"reading", 1, "no column \"load\" (nor \"force\" or \"torque\")",
+		"several reading columns (load, force, torque): keep one"
+	};
+	const whisker_log_col c[5] = {
+		{ .name = "angle", .override = o->angle_col, .si_unit = "rad", .required = 1 },
+		{ .name = "load", .aliases = load_alias, .si_unit = "kg", .group = 1 },
+		{ .name = "force", .si_unit = "N", .group = 1 },
+		{ .name = "torque", .si_unit = "N m", .group = 1 },
+		{ .name = "phase", .flags = WHISKER_LOG_TEXT, .parse = phase_cell },
+	};
+	static const whisker_scale_kind kinds[] = { WHISKER_SCALE_LOAD, WHISKER_SCALE_FORCE,
+	                                            WHISKER_SCALE_TORQUE };
+	whisker_status st = read_log(o, path, c, 5, &rdg, 1, k, err);
 	if (st)
 		return st;
-	snprintf(k->path, sizeof k->path, "%s", whisker_csv_path(csv));
-	k->hdr = header_line(csv);
-	st = whisker_csv_find(csv, o->angle_col ? o->angle_col : "angle", NULL, 1, &ca, err);
-	if (!st) st = whisker_csv_set_unit(csv, (size_t)ca, "rad", err);
-	if (!st) st = whisker_csv_find(csv, "load", load_alias, 0, &cl, err);
-	if (!st) st = whisker_csv_find(csv, "force", NULL, 0, &cf, err);
-	if (!st) st = whisker_csv_find(csv, "torque", NULL, 0, &cq, err);
-	if (!st) st = whisker_csv_find(csv, "phase", NULL, 0, &cp, err);
-	int nk = (cl >= 0) + (cf >= 0) + (cq >= 0);
-	if (!st && nk != 1)
-		st = whisker_fail(err, WHISKER_EDATA, k->path, k->hdr, NULL, nk ?
-		                  "several reading columns (load, force, torque): keep one" :
-		                  "no column \"load\" (nor \"force\" or \"torque\")");
-	whisker_scale_kind kind = cl >= 0 ? WHISKER_SCALE_LOAD : cf >= 0 ? WHISKER_SCALE_FORCE : WHISKER_SCALE_TORQUE;
-	long cr = cl >= 0 ? cl : cf >= 0 ? cf : cq;
-	if (!st)
-		st = whisker_csv_set_unit(csv, (size_t)cr, kind == WHISKER_SCALE_LOAD ? "kg" :
-		                          kind == WHISKER_SCALE_FORCE ? "N" : "N m", err);
-	*has_phase = cp >= 0;
-	while (!st) {
-		int got, ph = 0;
-		double x[2], rd;
-		if ((st = whisker_csv_next(csv, &got, err)) || !got)
-			break;
-		if ((st = whisker_csv_number(csv, (size_t)ca, &x[0], err)) ||
-		    (st = whisker_csv_number(csv, (size_t)cr, &rd, err))) {
-			if (skip_row(o, &st))
-				continue;
-			break;
-		}
-		if (cp >= 0) {
-			const char *f = whisker_csv_field(csv, (size_t)cp);
-			if (!strcasecmp(f, "load") || !strcasecmp(f, "loading"))
-				ph = WHISKER_PHASE_LOAD;
-			else if (!strcasecmp(f, "unload") || !strcasecmp(f, "unloading"))
-				ph = WHISKER_PHASE_UNLOAD;
-			else {
-				st = whisker_fail(err, WHISKER_EDATA, k->path, whisker_csv_line(csv),
-				                  whisker_csv_colname(csv, (size_t)cp),
-				                  *f ? "expected load or unload: \"%s\"" : "empty cell", f);
-				if (skip_row(o, &st))
-					continue;
-				break;
-			}
-		}
-		x[1] = whisker_scale_torque(kind, rd, o->arm);
-		st = push(k, x, ph, whisker_csv_line(csv), err);
+	*has_phase = k->log.column[4] >= 0;
+	k->ph = calloc(k->n ? k->n : 1, sizeof *k->ph);
+	if (!k->ph)
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	k->v[0] = k->log.col[0];
+	for (int j = 1; j <= 3; j++) {
+		double *r = k->log.col[j];
+		if (!r)
+			continue;
+		for (size_t i = 0; i < k->n; i++)
+			r[i] = whisker_scale_torque(kinds[j - 1], r[i], o->arm);
+		k->v[1] = r;
 	}
-	whisker_csv_close(csv);
-	if (!st && !k->n)
-		st = no_rows(k, err);
+	for (size_t i = 0; *has_phase && i < k->n; i++)
+		k->ph[i] = (int)k->log.col[4][i];
 	return st;
 }
 
@@ -699,7 +613,7 @@ static whisker_status fit_scale_file(options *o, const whisker_design *d, const 
 	scale_opts(d, o, &so);
 	if (!st) {
 		st = whisker_fit_scale(k->v[0], k->v[1], has_phase ? k->ph : NULL, k->n, &so, s, err);
-		st = locate(k, st, err);
+		st = whisker_log_locate(&k->log, st, err);
 	}
 	return st;
 }
@@ -772,7 +686,7 @@ static whisker_status fit_rd_file(options *o, const whisker_rd_opts *ro, const c
 	whisker_status st = read_impulse(o, path, k, err);
 	if (!st) {
 		st = whisker_fit_ringdown(k->v[0], k->v[1], k->n, ro, r, err);
-		st = locate(k, st, err);
+		st = whisker_log_locate(&k->log, st, err);
 	}
 	return st;
 }
@@ -857,7 +771,7 @@ static int run_module(options *o)
 	}
 	if (!st) {
 		st = whisker_fit_module(&s, &r, ro.J, isfinite(o->uJ) ? o->uJ : 0, ro.b2ell2, &m, &err);
-		st = locate(&kr, st, &err);
+		st = whisker_log_locate(&kr.log, st, &err);
 	}
 	if (st) {
 		rc = cli_fail(&o->c, st, &err);
@@ -921,32 +835,36 @@ static int run_n(options *o)
 	size_t m = 0, cap = 0;
 	if (st)
 		return cli_fail(&o->c, st, &err);
+	static const char *const mod_alias[] = { "preset", "name", NULL };
+	static const char *const e_alias[] = { "E1", NULL };
+	static const char *const mu_alias[] = { "mu1", NULL };
+	const unsigned opt = WHISKER_LOG_EMPTY_NAN; /* an empty cell: not given */
+	static const whisker_log_col spec[9] = {
+		{ .name = "module", .aliases = mod_alias, .flags = WHISKER_LOG_TEXT },
+		{ .name = "modulus", .aliases = e_alias, .si_unit = "Pa", .flags = opt },
+		{ .name = "viscosity", .aliases = mu_alias, .si_unit = "Pa s", .flags = opt },
+		{ .name = "k1", .si_unit = "N m/rad", .flags = opt },
+		{ .name = "b1", .si_unit = "N m s/rad", .flags = opt },
+		{ .name = "u_k1", .si_unit = "N m/rad", .flags = opt },
+		{ .name = "u_b1", .si_unit = "N m s/rad", .flags = opt },
+		{ .name = "membrane_diameter", .si_unit = "m", .flags = opt },
+		{ .name = "membrane_thickness", .si_unit = "m", .flags = opt },
+	};
+	whisker_log_opts lo;
+	whisker_log_defaults(&lo);
+	lo.skip_bad_rows = o->c.skip_bad;
 	for (int i = 0; i < nf && !st; i++) {
-		whisker_csv *csv;
-		long cm, ce, cv, ck, cb, cuk, cub, cd, ch;
-		size_t m0 = m;
-		static const char *const mod_alias[] = { "preset", "name", NULL };
-		static const char *const e_alias[] = { "E1", NULL };
-		static const char *const v_alias[] = { "mu1", NULL };
-		if ((st = whisker_csv_open(&csv, files[i], &err)))
+		whisker_log_stream *ls;
+		double v[9];
+		if ((st = whisker_log_open(&ls, files[i], spec, 9, &lo, &err)))
 			break;
-		const char *spec[] = { "module", "modulus", "viscosity", "k1", "b1", "u_k1", "u_b1",
-		                       "membrane_diameter", "membrane_thickness" };
-		const char *unit[] = { NULL, "Pa", "Pa s", "N m/rad", "N m s/rad", "N m/rad", "N m s/rad", "m", "m" };
-		const char *const *al[] = { mod_alias, e_alias, v_alias, NULL, NULL, NULL, NULL, NULL, NULL };
-		long *cc[] = { &cm, &ce, &cv, &ck, &cb, &cuk, &cub, &cd, &ch };
-		long hdr = header_line(csv);
-		for (int j = 0; j < 9 && !st; j++) {
-			st = whisker_csv_find(csv, spec[j], al[j], 0, cc[j], &err);
-			if (!st && *cc[j] >= 0 && unit[j])
-				st = whisker_csv_set_unit(csv, (size_t)*cc[j], unit[j], &err);
-		}
-		if (!st && (ck < 0 || ce < 0) && (cb < 0 || cv < 0))
-			st = whisker_fail(&err, WHISKER_EDATA, whisker_csv_path(csv), hdr, NULL,
+		const whisker_log *li = whisker_log_info(ls);
+		if ((li->column[3] < 0 || li->column[1] < 0) && (li->column[4] < 0 || li->column[2] < 0))
+			st = whisker_fail(&err, WHISKER_EDATA, li->path, li->header_line, NULL,
 			                  "need columns modulus and k1, or viscosity and b1");
 		while (!st) {
 			int got;
-			if ((st = whisker_csv_next(csv, &got, &err)) || !got)
+			if ((st = whisker_log_next(ls, &got, v, &err)) || !got)
 				break;
 			if (m == cap) {
 				cap = cap ? 2 * cap : 16;
@@ -962,29 +880,21 @@ static int run_n(options *o)
 				}
 			}
 			whisker_n_row *r = &rows[m];
-			double *dst[] = { NULL, &r->E1, &r->mu1, &r->k1, &r->b1, &r->u_k1, &r->u_b1, &r->D, &r->h };
-			r->D = d.geom.D; r->h = d.geom.h;
-			r->E1 = r->mu1 = r->k1 = r->b1 = r->u_k1 = r->u_b1 = NAN;
-			for (int j = 1; j < 9 && !st; j++)
-				if (*cc[j] >= 0 && whisker_csv_field_len(csv, (size_t)*cc[j]))
-					st = whisker_csv_number(csv, (size_t)*cc[j], dst[j], &err);
-			if (st) {
-				if (skip_row(o, &st))
-					continue;
-				break;
-			}
+			r->E1 = v[1]; r->mu1 = v[2]; r->k1 = v[3]; r->b1 = v[4];
+			r->u_k1 = v[5]; r->u_b1 = v[6];
+			r->D = isnan(v[7]) ? d.geom.D : v[7];
+			r->h = isnan(v[8]) ? d.geom.h : v[8];
 			n_src *q = &src[m];
-			snprintf(q->file, sizeof q->file, "%s", whisker_csv_path(csv));
-			q->line = whisker_csv_line(csv);
-			if (cm >= 0)
-				snprintf(q->name, sizeof q->name, "%s", whisker_csv_field(csv, (size_t)cm));
+			snprintf(q->file, sizeof q->file, "%s", li->path);
+			q->line = whisker_log_line(ls);
+			if (li->column[0] >= 0)
+				snprintf(q->name, sizeof q->name, "%s", whisker_log_text(ls, 0));
 			else
-				snprintf(q->name, sizeof q->name, "%.40s:%ld", whisker_csv_path(csv), q->line);
+				snprintf(q->name, sizeof q->name, "%.40s:%ld", li->path, q->line);
 			m++;
 		}
-		if (!st && m == m0)
-			st = whisker_fail(&err, WHISKER_EDATA, whisker_csv_path(csv), hdr, NULL, "no data rows");
-		whisker_csv_close(csv);
+		o->c.skipped += (long)li->skipped;
+		whisker_log_close(ls);
 	}
 	double *nk = NULL, *nb = NULL, *kv = NULL;
 	whisker_n_fit f;
