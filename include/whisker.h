@@ -1122,6 +1122,14 @@ whisker_status whisker_simulate(const whisker_sim_model *m,
                                 whisker_sim_stats *stats,
                                 whisker_error *err);
 
+/* The run whisker_simulate would do, checked but not integrated: *rows
+ * output samples (0: every step, not known ahead), stats->t0, t_end,
+ * rtol and atol as they would be used. */
+whisker_status whisker_sim_plan(const whisker_sim_model *m,
+                                const whisker_forcing *f,
+                                const whisker_sim_opts *o, size_t *rows,
+                                whisker_sim_stats *stats, whisker_error *err);
+
 /* Closed form of the linear model at time t (none, impulse, step, pulse,
  * sine from rest plus the free response of theta0, omega0 at t0; any
  * damping ratio).  WHISKER_EUSAGE for forcings without one. */
@@ -1139,6 +1147,7 @@ typedef struct {
 	double v_amp;        /* V                                             */
 	double lag;          /* phase lag of theta behind F, rad, [0, pi)      */
 	double gain;         /* theta_amp / (z_cp F0), rad/(N m)               */
+	double gain_dc;      /* gain over the DC gain 1/K                      */
 	int simulated;       /* 1: from a simulated steady state               */
 } whisker_freq_point;
 
@@ -1160,6 +1169,12 @@ whisker_status whisker_sim_peak(const whisker_sim_model *m,
                                 whisker_error *err);
 /* 1 when any optional physics is on (the closed forms do not apply). */
 int whisker_sim_nonlinear(const whisker_sim_opts *o);
+
+/* Output columns of a sample (t, F, M, theta, omega, v, U, contact: U and
+ * contact last, for a flow record and with contact only) and of a
+ * frequency-response point. */
+const whisker_column *whisker_sim_columns(size_t *n);
+const whisker_column *whisker_freq_columns(size_t *n);
 
 
 #ifdef __cplusplus

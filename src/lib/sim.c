@@ -14,6 +14,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -953,12 +954,12 @@ static double response_scale(const struct run *r, const double *y0)
 	return s > 0 ? s : 1e-6;
 }
 
-whisker_status whisker_simulate(const whisker_sim_model *m,
-                                const whisker_forcing *f,
-                                const whisker_sim_opts *o,
-                                whisker_sim_sink sink, void *ctx,
-                                whisker_sim_stats *stats,
-                                whisker_error *err)
+static whisker_status simulate(const whisker_sim_model *m,
+                               const whisker_forcing *f,
+                               const whisker_sim_opts *o,
+                               whisker_sim_sink sink, void *ctx,
+                               whisker_sim_stats *stats, size_t *plan,
+                               whisker_error *err)
 {
 	whisker_sim_stats dummy;
 	whisker_sim_opts oo = *o;
@@ -1085,9 +1086,31 @@ whisker_status whisker_simulate(const whisker_sim_model *m,
 	stats->atol = atol;
 	stats->t0 = r.t0;
 	stats->t_end = r.t_end;
+	if (plan) {
+		*plan = oc.mode == 2 ? 0 : oc.n - oc.i;
+		return WHISKER_OK;
+	}
 	if (oo.method == WHISKER_SIM_EXACT)
 		return run_exact(&r, y0, &oc, sink, ctx, stats, err);
 	return run_cvode(&r, y0, atol, &oc, sink, ctx, stats, err);
+}
+
+whisker_status whisker_simulate(const whisker_sim_model *m,
+                                const whisker_forcing *f,
+                                const whisker_sim_opts *o,
+                                whisker_sim_sink sink, void *ctx,
+                                whisker_sim_stats *stats,
+                                whisker_error *err)
+{
+	return simulate(m, f, o, sink, ctx, stats, NULL, err);
+}
+
+whisker_status whisker_sim_plan(const whisker_sim_model *m,
+                                const whisker_forcing *f,
+                                const whisker_sim_opts *o, size_t *rows,
+                                whisker_sim_stats *stats, whisker_error *err)
+{
+	return simulate(m, f, o, NULL, NULL, stats, rows, err);
 }
 
 /* ------------------------------------------------------------------ */
@@ -1275,6 +1298,7 @@ whisker_status whisker_sim_steady(const whisker_sim_model *m,
 		pt->simulated = 1;
 	}
 	pt->v_amp = fabs(m->C * m->ell) * pt->theta_amp;
+	pt->gain_dc = pt->gain * m->K;
 	return WHISKER_OK;
 }
 
@@ -1329,4 +1353,48 @@ whisker_status whisker_sim_peak(const whisker_sim_model *m,
 	if (st == WHISKER_OK && peak_gain)
 		*peak_gain = pt->gain / dc;
 	return st;
+}
+
+/* ------------------------------------------------------------------ */
+/* Output columns                                                      */
+
+#define S(name, unit, help, field) \
+	{ name, unit, help, WHISKER_COL_NUM, offsetof(whisker_sim_sample, field), 0, NULL }
+static const whisker_column sample_cols[] = {
+	S("t", "s", "time", t),
+	S("F", "N", "applied force (the drag for a flow record)", F),
+	S("M", "N m", "moment about the pivot, M = z_cp F (with the optional physics)", M),
+	S("theta", "rad", "base rotation", theta),
+	S("omega", "rad/s", "angular velocity", omega),
+	S("v", "V", "sensor voltage C l theta", v),
+	S("U", "m/s", "flow speed (flow records)", U),
+	{ "contact", "1", "1 while pressing on the follicle wall (with contact)", WHISKER_COL_INT,
+	  offsetof(whisker_sim_sample, contact), 0, NULL },
+};
+#undef S
+
+#define P(name, unit, help, field) \
+	{ name, unit, help, WHISKER_COL_NUM, offsetof(whisker_freq_point, field), 0, NULL }
+static const whisker_column freq_cols[] = {
+	P("f", "Hz", "forcing frequency", f),
+	P("theta_amp", "rad", "steady amplitude of theta", theta_amp),
+	P("v_amp", "V", "steady amplitude of v", v_amp),
+	P("lag", "rad", "phase lag of theta behind the force", lag),
+	P("gain", "rad/(N m)", "theta_amp per unit moment amplitude", gain),
+	P("gain_dc", "1", "gain over the DC gain 1/K", gain_dc),
+	{ "simulated", "1", "1: from a simulated steady state, 0: closed form (eq 3)", WHISKER_COL_INT,
+	  offsetof(whisker_freq_point, simulated), 0, NULL },
+};
+#undef P
+
+const whisker_column *whisker_sim_columns(size_t *n)
+{
+	*n = sizeof sample_cols / sizeof sample_cols[0];
+	return sample_cols;
+}
+
+const whisker_column *whisker_freq_columns(size_t *n)
+{
+	*n = sizeof freq_cols / sizeof freq_cols[0];
+	return freq_cols;
 }
