@@ -362,8 +362,11 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 	int any = 0;
 	whisker_status st;
 	for (int i = 0; i < 7; i++) {
-		if ((st = whisker_csv_find(csv, bnames[i], NULL, 0, &o->bc[i], err)))
-			return st;
+		/* exact name; the last such column (a sweep repeats its input) */
+		o->bc[i] = -1;
+		for (size_t j = 0; j < whisker_csv_ncols(csv); j++)
+			if (!strcmp(whisker_csv_colname(csv, j), bnames[i]))
+				o->bc[i] = (long)j;
 		if (o->bc[i] >= 0) {
 			any = 1;
 			if ((st = whisker_csv_set_unit(csv, (size_t)o->bc[i], bunits[i], err)))
