@@ -1,6 +1,8 @@
 #!/bin/sh
 # The main job on the shipped data: design a sensor like the paper's EF10
-# module.  usage: examples/demo.sh BINDIR
+# module, characterise it from its logs, and simulate its ring-down, its
+# response to the shipped flow record and its frequency response.
+# usage: examples/demo.sh BINDIR
 set -e
 BIN=${1:-build/bin}
 export LC_ALL=C
@@ -29,3 +31,17 @@ echo "== whisker-fit: characterise the EF10 module from its shipped (synthetic) 
 "$BIN/whisker-fit" impulse --preset EF10 --medium water --precision 4 data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-6,9,10,15,27,28
 "$BIN/whisker-fit" module --preset EF10 --medium water --precision 4 \
 	--scale data/scale-ef10.csv --impulse data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-4,11-14,17-19,23
+echo
+echo "== whisker-sim: the EF10 module's ring-down after an angular impulse of 20 uN m s (every 2 ms)"
+"$BIN/whisker-sim" --preset EF10 --impulse 2e-5 --rate 500 --duration 0.04 --precision 4 \
+	--columns t,theta,omega,v 2>/dev/null
+echo
+echo "== ... checked against its closed form (relative to max |theta|)"
+"$BIN/whisker-sim" --preset EF10 --impulse 2e-5 --duration 1 --check --warnings none >/dev/null
+echo
+echo "== whisker-sim: the EF10 module behind a cylinder's wake (shipped synthetic flow record), every 0.2 s"
+"$BIN/whisker-sim" --preset EF10 --flow data/flow-cylinder.csv --precision 4 \
+	--columns t,U,F,theta,v 2>/dev/null | awk -F, 'NR == 1 || NR % 200 == 2'
+echo
+echo "== whisker-sim: the frequency response around the resonance, peak on standard error"
+"$BIN/whisker-sim" --preset EF10 --freq-response 40:100:7 --precision 4 --warnings none
