@@ -447,57 +447,47 @@ static whisker_status freq_row(void *ctx, uint64_t r, whisker_writer *w, whisker
 	return whisker_writer_endrow(w, err);
 }
 
-static void print_peak(const options *o, const whisker_freq_point *pt, double pg)
-{
-	fprintf(stderr, "%s: peak: f = %.10g Hz, theta_amp = %.6g rad, v_amp = %.6g V, gain over DC = %.6g%s\n",
-	        o->c.prog, pt->f, pt->theta_amp, pt->v_amp, pg, pt->simulated ? " (simulated)" : "");
-}
-
 static int freq_response(options *o)
 {
 	cli *c = &o->c;
 	cli_layout L;
 	whisker_error err;
 	whisker_status st = WHISKER_OK;
+	whisker_freq_point pt;
 	size_t n;
 	const whisker_column *t = whisker_freq_columns(&n);
+	const double *band = o->peak ? o->pk : o->fr;
+	double pg;
 	int rc;
 
 	cli_layout_init(&L);
 	o->L = &L;
-	if (o->peak) {
-		whisker_freq_point pt;
-		double pg;
-		if (!(st = cli_layout_add(&L, t, n, 1)) && !(st = whisker_sim_peak(&o->m, &o->so, o->dsg.F0, o->pk[0], o->pk[1], &pt, &pg, &err)) &&
-		    !(st = cli_layout_open(c, &L, &err))) {
-			const void *recs[CLI_SLOT_MAX] = { NULL, &pt };
-			print_peak(o, &pt, pg);
+	if (o->peak)
+		st = cli_layout_add(&L, t, n, 1);
+	else if (c->nsweep >= CLI_MAX_SWEEPS)
+		st = whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "too many --sweep options with --freq-response");
+	else {
+		/* the frequencies are the last (fastest) sweep of the row engine */
+		c->sw[c->nsweep++] = (cli_sweep){ CLI_SWEEP_OWN, !o->fr_lin, o->fr[0], o->fr[1], (unsigned long long)o->fr[2], "f" };
+		if (!(st = cli_layout_add_sweeps(&L, c, 2, offsetof(sweep_rec, v))))
+			st = cli_layout_add(&L, t + 1, n - 1, 1);
+	}
+	/* the peak of one design over the whole band (not per shard) */
+	if (!st && (o->peak || (c->nsweep == 1 && !c->shard_n)) &&
+	    !(st = whisker_sim_peak(&o->m, &o->so, o->dsg.F0, band[0], band[1], &pt, &pg, &err)))
+		fprintf(stderr, "%s: peak: f = %.10g Hz, theta_amp = %.6g rad, v_amp = %.6g V, gain over DC = %.6g%s\n",
+		        c->prog, pt.f, pt.theta_amp, pt.v_amp, pg, pt.simulated ? " (simulated)" : "");
+	if (st)
+		rc = cli_fail(c, st, &err);
+	else if (o->peak) {
+		const void *recs[CLI_SLOT_MAX] = { NULL, &pt };
+		if (!(st = cli_layout_open(c, &L, &err))) {
 			cli_layout_write(&L, c->w, recs);
 			st = whisker_writer_endrow(c->w, &err);
 		}
-		rc = st == WHISKER_ENOMEM ? cli_fail(c, st, &err) : cli_finish(c, st, &err);
-		cli_layout_free(&L);
-		return rc;
-	}
-	if (c->nsweep >= CLI_MAX_SWEEPS) {
-		cli_bad(c, "too many --sweep options with --freq-response");
-		return cli_usage_fail(c, &c->err);
-	}
-	c->sw[c->nsweep++] = (cli_sweep){ CLI_SWEEP_OWN, !o->fr_lin, o->fr[0], o->fr[1], (unsigned long long)o->fr[2], "f" };
-	if ((st = cli_layout_add_sweeps(&L, c, 2, offsetof(sweep_rec, v))) || (st = cli_layout_add(&L, t + 1, n - 1, 1))) {
-		cli_layout_free(&L);
-		return cli_fail(c, st, &err);
-	}
-	if (c->nsweep == 1 && !c->shard_n) {
-		whisker_freq_point pt;
-		double pg;
-		if ((st = whisker_sim_peak(&o->m, &o->so, o->dsg.F0, o->fr[0], o->fr[1], &pt, &pg, &err))) {
-			cli_layout_free(&L);
-			return cli_fail(c, st, &err);
-		}
-		print_peak(o, &pt, pg);
-	}
-	rc = cli_run_sweep(c, &L, freq_row, o, "frequency row");
+		rc = cli_finish(c, st, &err);
+	} else
+		rc = cli_run_sweep(c, &L, freq_row, o, "frequency row");
 	cli_layout_free(&L);
 	return rc;
 }
@@ -508,21 +498,20 @@ static int parse_options(int argc, char **argv, options *o)
 {
 	cli *c = &o->c;
 	whisker_status st = WHISKER_OK;
-	int rc, fr = o->fr[2] > 0;
+	int rc, fr;
 
 	if ((rc = cli_parse(c, &program, o, argc, argv)) >= 0)
 		return rc;
 	fr = o->fr[2] > 0 || o->peak;
 	if (c->nfiles)
 		st = cli_bad(c, "no FILE operand: give records with --force-record or --flow, designs with --design");
-	else if (fr && o->nforce)
-		st = cli_bad(c, "--freq-response and --peak force a sine themselves (amplitude --force-amplitude): no other forcing");
-	else if (o->fr[2] > 0 && o->peak)
-		st = cli_bad(c, "give --freq-response or --peak, not both");
-	else if (fr && (o->design || o->check || o->so.every_step))
-		st = cli_bad(c, "--freq-response and --peak go without --design, --check and --every-step");
-	else if (c->nsweep && !(o->fr[2] > 0))
-		st = cli_bad(c, "--sweep works with --freq-response (a time series is one run)");
+	else if (fr && (o->nforce || (o->fr[2] > 0 && o->peak) || o->design || o->check || o->so.every_step))
+		st = cli_bad(c, "--freq-response or --peak force a sine themselves (amplitude --force-amplitude): "
+		                "no other forcing, --design, --check or --every-step");
+	else if ((c->nsweep || c->jobs > 1) && !(o->fr[2] > 0))
+		st = cli_bad(c, "--sweep and --jobs work with --freq-response (a time series is one run)");
+	else if (c->shard_n && !fr && !o->design)
+		st = cli_bad(c, "--shard works with --freq-response and --design");
 	else if (!fr && !o->nforce && o->so.theta0 == 0 && o->so.omega0 == 0)
 		st = cli_bad(c, "nothing to simulate: give a forcing (--step, --impulse, --pulse, --sine, --chirp, --force-record, --flow), "
 		                "an initial --theta0/--omega0, or --freq-response");
@@ -530,16 +519,9 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "--every-step and --rate exclude each other");
 	else if ((o->tcol || o->vcol) && !is_record_kind(o->f.kind))
 		st = cli_bad(c, "--time-column and --value-column go with --force-record or --flow");
-	else if (o->check && (!whisker_sim_has_closed_form(&o->f) || whisker_sim_nonlinear(&o->so)))
-		st = cli_bad(c, "--check needs a forcing with a closed form (step, impulse, pulse, sine, or none) and no optional physics");
-	else if (o->check && o->design)
-		st = cli_bad(c, "--check runs one design: not with --design");
-	else if ((o->so.contact_stiffness > 0 || o->so.contact_damping >= 0) && !o->so.contact)
-		st = cli_bad(c, "--contact-stiffness and --contact-damping need --contact");
-	else if (c->jobs > 1 && !fr)
-		st = cli_bad(c, "--jobs works with --freq-response");
-	else if (c->shard_n && !fr && !o->design)
-		st = cli_bad(c, "--shard works with --freq-response and --design");
+	else if (o->check && (!whisker_sim_has_closed_form(&o->f) || whisker_sim_nonlinear(&o->so) || o->design))
+		st = cli_bad(c, "--check needs one design, a forcing with a closed form (step, impulse, pulse, sine, or none) "
+		                "and no optional physics");
 	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 
