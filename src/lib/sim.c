@@ -897,8 +897,8 @@ static whisker_status run_exact(struct run *r, const double *y0,
 			/* uniform rate: the same h each time (cached propagator) */
 			double h = fmin(to, b) - tc;
 			if (h > 0) {
-				if (oc.mode == 0 && fabs(h - oc.dt) <= 1e-9 * oc.dt && p.h == oc.dt)
-					h = p.h;
+				if (oc.mode == 0 && fabs(h - oc.dt) <= 1e-9 * oc.dt)
+					h = oc.dt; /* differs by rounding only */
 				advance_exact(r, &p, tc, h, x);
 				stats->steps++;
 			}
@@ -1007,6 +1007,8 @@ static whisker_status simulate(const whisker_sim_model *m,
 		return st;
 	if (f->kind == WHISKER_FORCE_FLOW_REC && !(m->A > 0 && m->rho > 0 && m->cd >= 0))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "a flow record needs a positive projected area and fluid density");
+	if (oo.lift != 0 && f->kind != WHISKER_FORCE_FLOW_REC)
+		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "shedding lift needs a flow record (the shedding frequency is St U/d)");
 	if (oo.lift != 0 && (!isfinite(oo.lift) || !(m->St > 0) || !(m->d > 0)))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "shedding lift needs a finite coefficient, a positive Strouhal number and diameter");
 	if (oo.rel_drag && !(m->d > 0 && m->L > 0 && m->L_wet > 0 && m->rho > 0))
