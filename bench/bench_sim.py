@@ -5,7 +5,7 @@ and scipy.signal.lsim on the resonance sine (EF10 in water, F0 = 1 N at
 f_r, 100 s, 1 kHz output, error against the closed form written here in
 numpy), and solve_ivp on the 1e5-sample flow record that bench_sim wrote
 (U linear between samples by np.interp, drag c U|U|; error against the
-exact-method trace bench_sim wrote).  One run each (they are slow).
+exact-method trace bench_sim wrote; LSODA only by default, see below).  One run each (they are slow).
 Prints "case method seconds error" lines.
 usage: /usr/bin/python3 bench/bench_sim.py [DIR] [methods...]"""
 import math, sys, time
@@ -14,7 +14,9 @@ from scipy.integrate import solve_ivp
 from scipy.signal import lsim
 
 d = sys.argv[1] if len(sys.argv) > 1 else "/tmp"
-want = set(sys.argv[2:]) or {"RK45", "DOP853", "LSODA", "lsim", "flow-RK45", "flow-LSODA"}
+# RK45 on the flow record (1e5 kinks of the interpolated forcing) ran for
+# more than 6 minutes here without finishing: name flow-RK45 to include it
+want = set(sys.argv[2:]) or {"RK45", "DOP853", "LSODA", "lsim", "flow-LSODA"}
 
 # EF10, reading A, water (model section 8 and section 0 items 1, 2)
 dd = (10 * 20e3 * 0.012**4 * 0.17 / (2.4e9 * 0.005)) ** 0.25

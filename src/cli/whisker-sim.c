@@ -77,7 +77,7 @@ typedef struct {
 	whisker_writer *w;
 	struct timespec t_start;
 	int tty, progress_shown;
-	double maxerr, maxth;
+	double maxerr, maxth, t_end;
 	size_t line;
 } options;
 
@@ -313,8 +313,7 @@ static whisker_status sink(void *ctx, const whisker_sim_sample *s, whisker_error
 	}
 	/* a progress line on a terminal for runs longer than 2 s */
 	if (o->tty && (++o->progress_shown & 0xffff) == 0 && elapsed(&o->t_start) > 2) {
-		double span = isfinite(o->so.duration) ? o->so.duration : NAN;
-		fprintf(stderr, "\r%s: t = %.6g s of %.6g s", o->c.prog, s->t, span);
+		fprintf(stderr, "\r%s: t = %.6g s of %.6g s", o->c.prog, s->t, o->t_end);
 		o->progress_shown |= 1 << 30;
 	}
 	return whisker_writer_endrow(o->w, err);
@@ -533,6 +532,7 @@ int main(int argc, char **argv)
 	whisker_prediction p;
 	whisker_status st;
 	cli_layout L;
+	whisker_sim_stats ss;
 	size_t n, rows;
 	const whisker_column *t = whisker_sim_columns(&n);
 	int rc;
@@ -553,13 +553,14 @@ int main(int argc, char **argv)
 	if (o.rec_path && (st = read_record(&o, &err)))
 		return cli_fail(c, st, &err);
 	/* the run's checks and size before the first byte: no absurd runs */
-	if ((st = whisker_sim_plan(&o.m, &o.f, &o.so, &rows, NULL, &err)))
+	if ((st = whisker_sim_plan(&o.m, &o.f, &o.so, &rows, &ss, &err)))
 		return cli_fail(c, is_record_kind(o.f.kind) && st == WHISKER_EDATA ? whisker_log_locate(&o.log, st, &err) : st, &err);
 	if (!o.force && !o.design && (double)rows > ROW_LIMIT) {
 		cli_bad(c, "this run would write %zu rows (more than %g): lower --rate or --duration, or give --force", rows, ROW_LIMIT);
 		return cli_usage_fail(c, &c->err);
 	}
 	o.tty = isatty(2);
+	o.t_end = ss.t_end;
 	cli_layout_init(&L);
 	o.L = &L;
 	st = WHISKER_OK;
