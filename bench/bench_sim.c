@@ -2,9 +2,9 @@
  *   sine: EF10 in water, F0 = 1 N at f_r from rest, 100 s with 1 kHz
  *         output (1e5 rows); largest |theta - closed form| (rad);
  *   flow: a 1e5-sample synthetic flow record (tests/gen/synth_flow.h,
- *         non-uniform times), drag linear-in-U between samples; the error
- *         is against the exact method (matrix exponential, exact for
- *         this forcing).
+ *         non-uniform times, 5 mm/s noise), U linear between samples; the
+ *         error is against the exact method (matrix exponential, exact
+ *         for this forcing).
  * Writes DIR/whisker-bench-flow.csv (t,U) and DIR/whisker-bench-flow-ref.csv
  * (t,theta of the exact method) so that bench_sim.py times SciPy on the
  * same record in the same run.  Prints "case method seconds error" lines,
@@ -138,7 +138,7 @@ int main(int argc, char **argv)
 		f.t = t;
 		f.x = u;
 		f.n = NS;
-		printf("# flow: %d samples, non-uniform (jitter 0.5), U = 0.3 + 0.1 sin(2 pi 3 t) + noise\n", NS);
+		printf("# flow: %d samples, non-uniform (jitter 0.5), U = 0.3 + 0.1 sin(2 pi 3 t) + 5 mm/s noise\n", NS);
 		whisker_sim_opts o;
 		whisker_sim_defaults(&o);
 		o.method = WHISKER_SIM_EXACT;
@@ -156,6 +156,8 @@ int main(int argc, char **argv)
 		printf("flow exact %.6f 0 %zu\n", te, st.n);
 		struct { const char *name; whisker_sim_method meth; double rtol; } fc[] = {
 			{ "adams-rtol1e-8", WHISKER_SIM_ADAMS, 1e-8 },
+			{ "adams-rtol1e-9", WHISKER_SIM_ADAMS, 1e-9 },
+			{ "adams-rtol1e-10", WHISKER_SIM_ADAMS, 1e-10 },
 			{ "adams-default", WHISKER_SIM_ADAMS, WHISKER_SIM_RTOL },
 			{ "bdf-rtol1e-8", WHISKER_SIM_BDF, 1e-8 },
 		};

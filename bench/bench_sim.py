@@ -5,18 +5,16 @@ and scipy.signal.lsim on the resonance sine (EF10 in water, F0 = 1 N at
 f_r, 100 s, 1 kHz output, error against the closed form written here in
 numpy), and solve_ivp on the 1e5-sample flow record that bench_sim wrote
 (U linear between samples by np.interp, drag c U|U|; error against the
-exact-method trace bench_sim wrote; LSODA only by default, see below).  One run each (they are slow).
+exact-method trace bench_sim wrote).  One run each (they are slow).
 Prints "case method seconds error" lines.
 usage: /usr/bin/python3 bench/bench_sim.py [DIR] [methods...]"""
-import math, sys, time
+import bisect, math, sys, time
 import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.signal import lsim
 
 d = sys.argv[1] if len(sys.argv) > 1 else "/tmp"
-# RK45 on the flow record (1e5 kinks of the interpolated forcing) ran for
-# more than 6 minutes here without finishing: name flow-RK45 to include it
-want = set(sys.argv[2:]) or {"RK45", "DOP853", "LSODA", "lsim", "flow-LSODA"}
+want = set(sys.argv[2:]) or {"RK45", "DOP853", "LSODA", "lsim", "flow-RK45", "flow-LSODA"}
 
 # EF10, reading A, water (model section 8 and section 0 items 1, 2)
 dd = (10 * 20e3 * 0.012**4 * 0.17 / (2.4e9 * 0.005)) ** 0.25
@@ -63,13 +61,18 @@ with open("%s/whisker-bench-flow-ref.csv" % d) as f:
     h = f.readline().split()
 c = float(h[h.index("coef") + 2])
 tt, uu = fl[:, 0], fl[:, 1]
+# linear interpolation by bisection on lists: np.interp with a scalar t
+# copies the 1e5-sample arrays on every call (565 us here, against 0.4 us)
+tl, ul = tt.tolist(), uu.tolist()
 def frhs(t, y):
-    u = np.interp(t, tt, uu)
+    k = min(max(bisect.bisect_right(tl, t) - 1, 0), len(tl) - 2)
+    u = ul[k] + (ul[k + 1] - ul[k]) * (t - tl[k]) / (tl[k + 1] - tl[k])
     return [y[1], (c * u * abs(u) - B * y[1] - K * y[0]) / J]
-for m in ("RK45", "LSODA"):
-    if "flow-" + m not in want:
-        continue
-    t0 = time.perf_counter()
-    s = solve_ivp(frhs, (tt[0], tt[-1]), [0.0, 0.0], method=m, t_eval=tt, rtol=1e-8, atol=1e-12)
-    dt = time.perf_counter() - t0
-    print("flow %s %.6f %.3g %d nfev=%d" % (m, dt, np.max(np.abs(s.y[0] - rf[:, 1])), len(s.t), s.nfev), flush=True)
+for case, n in (("flow", len(tt)),):
+    for m in ("RK45", "LSODA"):
+        if case + "-" + m not in want:
+            continue
+        t0 = time.perf_counter()
+        s = solve_ivp(frhs, (tt[0], tt[n - 1]), [0.0, 0.0], method=m, t_eval=tt[:n], rtol=1e-8, atol=1e-12)
+        dt = time.perf_counter() - t0
+        print("%s %s %.6f %.3g %d nfev=%d" % (case, m, dt, np.max(np.abs(s.y[0] - rf[:n, 1])), len(s.t), s.nfev), flush=True)
