@@ -93,7 +93,7 @@ NF >= 4 { c = $1; m = $2; t[c, m] = $3; e[c, m] = $4; key[c] = key[c] " " m
 	ours = (m ~ /^(adams|bdf|exact|closed)/)
 	printf "%-5s %-28s %10.4f s  max error %-9s rad %s\n", c, (ours ? "whisker " : "") m, $3, $4, $6 " " $7 }
 END {
-	# peer / fastest of ours at equal or smaller error
+	# peer / fastest of ours at equal or smaller error: CVODE, and exact
 	n = split("sine:RK45 sine:DOP853 sine:LSODA sine:lsim flow:RK45 flow:LSODA", P, " ")
 	for (i = 1; i <= n; i++) {
 		split(P[i], q, ":"); c = q[1]; p = q[2]
@@ -102,13 +102,16 @@ END {
 		split(key[c], ms, " ")
 		for (j in ms) {
 			m = ms[j]
-			if (m !~ /^(adams|bdf|exact)/) continue
+			if (m !~ /^(adams|bdf)/) continue
 			if (e[c, m] + 0 <= e[c, p] + 0 && (best == "" || t[c, m] + 0 < bt)) { best = m; bt = t[c, m] }
 		}
 		if (best != "")
 			printf "ratio %s %s / whisker %s (error %s <= %s): %.1fx\n", c, p, best, e[c, best], e[c, p], t[c, p] / bt
 		else
-			printf "ratio %s %s: no whisker run at equal or smaller error\n", c, p
+			printf "ratio %s %s: no whisker CVODE run at equal or smaller error\n", c, p
+		if ((c, "exact") in t)
+			printf "ratio %s %s / whisker exact (error %s%s): %.0fx\n", c, p, e[c, "exact"],
+			       c == "flow" ? ", the reference" : "", t[c, p] / t[c, "exact"]
 	}
 	if (("sine", "exact") in t && t["sine", "closed-form"] > 0)
 		printf "ratio sine exact / closed form: %.2f (target <= 10)\n", t["sine", "exact"] / t["sine", "closed-form"]
