@@ -815,6 +815,292 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   whisker_module_fit *m, whisker_error *err);
 
 
+/* ------------------------------------------------------------------ */
+/* Calibration (whisker-calib): bench, tow tank, inverse, datasheet     */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Flex-sensor and tow-tank calibration (model section 2 eq 2, sections 5.6,
+ * 6 and 9 "whisker-calib"): the bench fit v = v0 + C l theta gives C; the
+ * tow fit v = v0 + a U|U| gives a; the inverse turns a voltage into theta
+ * and U with an inverse-prediction uncertainty; a Butterworth low-pass for
+ * streams; the datasheet figures (ANSI/ISA-S37.1 terms: sensitivity,
+ * threshold, resolution, range, span, linearity and hysteresis in % of
+ * full-scale output).  Standard uncertainties u (GUM); k95 is the Student
+ * t factor of a 95 % interval at the fit's degrees of freedom.
+ * As for the other fits, err->line is a 1-based sample index.
+ */
+
+/* Two-sided Student t factor: P(|T_dof| <= k) = p (dof > 0; dof = inf:
+ * the normal quantile).  p in (0, 1).  NAN for bad arguments. */
+double whisker_t_quantile(double p, double dof);
+
+/* Section 6: U_min = sqrt(dv/|a|) (dv the resolution, NAN: none) and
+ * U_max = min(sqrt(theta_max stiff/load), sqrt((v_sat - v0)/a)), where
+ * theta = load U^2/stiff (the model: load = moment per U^2, stiff = K;
+ * a calibration: load = |a|, stiff = |C l|; NAN: no angle limit) and v_sat
+ * the saturation voltage (NAN: none).  The one home of the speed limits
+ * (whisker_predict calls it with v0 = 0).  NAN where nothing limits. */
+void whisker_speed_limits(double a, double v0, double load, double stiff,
+                          double theta_max, double v_sat, double dv,
+                          double *umin, double *umax);
+
+/* --- bench: angle against voltage, v = v0 + C l theta ---------------- */
+
+typedef struct {
+	double ell;          /* follicle length l, m (> 0, required)           */
+	size_t min_points;   /* fewest rows accepted (default 5)               */
+	double min_t;        /* |slope|/u_slope below this: no solution (3)    */
+} whisker_bench_opts;
+void whisker_bench_defaults(whisker_bench_opts *o);
+
+typedef struct {
+	size_t n, n_load, n_unload, nsweeps;
+	double slope, u_slope;   /* dv/dtheta, V/rad                         */
+	double C, u_C;           /* slope/l, V/m                              */
+	double v0, u_v0, cov_C_v0; /* offset, V; covariance of C and v0       */
+	double s, r2;            /* residual SD (V), coefficient of determination */
+	double dof, k95;         /* n - 2 and its 95 % t factor              */
+	double fso;              /* full-scale output |slope| (angle span), V */
+	double lin_pct;          /* max |residual| of the line, % FSO         */
+	double hyst_pct;         /* max unload - load at one angle, % FSO (NAN) */
+	double rep_pct;          /* spread of the sweeps' lines, % FSO (NAN)  */
+	double C_sweep_sd;       /* SD of the sweeps' own C, V/m (NAN)        */
+	double angle_min, angle_max;
+	whisker_warnings warn;   /* W10: R^2, hysteresis, linearity           */
+} whisker_bench_fit;
+
+/* theta (rad), v (V); phase (WHISKER_PHASE_*, NULL: from the angle
+ * sequence, loading while |theta| grows); sweep ids (NULL: a new sweep
+ * where loading follows unloading).  WHISKER_EDATA: too few rows, a
+ * non-finite value, a constant angle; WHISKER_EUSAGE: no follicle length;
+ * WHISKER_ENOSOLUTION: the voltage does not follow the angle. */
+whisker_status whisker_fit_bench(const double *theta, const double *v,
+                                 const int *phase, const long *sweep,
+                                 size_t n, const whisker_bench_opts *o,
+                                 whisker_bench_fit *r, whisker_error *err);
+
+/* --- tow: steady runs, v = v0 + a U|U| --------------------------------- */
+
+typedef struct {
+	double group_abs;    /* runs within max(group_abs, group_rel |U|) are  */
+	double group_rel;    /* one set point (1e-3 m/s, 0.01)                 */
+	int weighted;        /* weight by the repeatability model (1): the
+	                        scatter of repeated speeds fitted by
+	                        s^2(U) = s0^2 + k^2 U^4 when the trend k is
+	                        significant (t >= 2), weights 1/s^2(U); else
+	                        equal weights (constant scatter)           */
+	double min_spread;   /* SD of U|U| below min_spread max|U|U|: speeds
+	                        too close to separate a and v0 (1e-3)          */
+	double min_t;        /* |a|/u_a below this: no solution (3)            */
+} whisker_tow_opts;
+void whisker_tow_defaults(whisker_tow_opts *o);
+
+typedef struct {
+	size_t n_rows, n_runs, n_speeds, n_repeated; /* repeated: speeds with >= 2 runs */
+	int weighted;            /* 1: repeatability weights were used         */
+	double a, u_a;           /* V s^2/m^2                                  */
+	double v0, u_v0, cov_a_v0;
+	double s, r2, chi2;      /* residual SD (V, of a run), R^2, weighted SSR */
+	double dof, k95;         /* runs - 2 and its 95 % t factor             */
+	/* effective degrees of freedom and 95 % factors of a and v0: dof and
+	 * k95 unweighted; weighted, the covariance comes from each speed's own
+	 * scatter (sandwich) with Welch-Satterthwaite degrees of freedom */
+	double dof_a, k95_a, dof_v0, k95_v0;
+	double U_lo, U_hi;       /* speeds covered, m/s                        */
+	double repeat_sd;        /* pooled within-speed SD of v, V (NAN)       */
+	double repeat_s0, repeat_k; /* repeatability model s^2 = s0^2 + k^2 U^4 (V, V s2/m2) */
+	double max_resid;        /* largest |residual| of a run, V             */
+	whisker_warnings warn;
+} whisker_tow_fit;
+
+/* U (m/s), v (V), run ids (NULL: each row is one run; rows sharing an id
+ * are averaged into one run).  resid (n, may be NULL): each row's residual
+ * v - v0 - a U|U|.  WHISKER_ENOSOLUTION with the reason: a single speed,
+ * speeds too close (ill-conditioned), no degrees of freedom left, a not
+ * significant. */
+whisker_status whisker_fit_tow(const double *U, const double *v,
+                               const long *run, size_t n,
+                               const whisker_tow_opts *o, whisker_tow_fit *r,
+                               double *resid, whisker_error *err);
+
+/* The effective drag coefficient of eq 2 from a fitted a: the design
+ * (with its calibration C, follicle length, geometry, K) predicts a for
+ * cd = 1 (whisker_predict: projected area and centre of pressure of the
+ * geometry), so cd_eff = a/a_pred(cd = 1) = 4 K a/(C l L rho A) for a
+ * uniform shaft; ratio = cd_eff/cd of the design (the eq 2 prediction);
+ * u_cd_eff from u_a and u_C (u_C NAN or 0: C exact). */
+typedef struct {
+	double cd_eff, u_cd_eff, ratio, a_pred; /* a_pred: eq 2 with the design's cd */
+	double K, A, z_cp;       /* the design's stiffness, area, centre of pressure */
+} whisker_cd_eff;
+whisker_status whisker_tow_cd_eff(const whisker_design *dsg, double a,
+                                  double u_a, double C, double u_C,
+                                  whisker_cd_eff *r, whisker_error *err);
+
+/* --- raw tow record t, U, v -> steady runs ------------------------------ */
+
+/* The rule: sample i is steady when the least-squares slope of U over the
+ * samples within +-window/2 of t_i is at most accel_max; a run is a
+ * maximal stretch of steady samples lasting at least min_duration; its
+ * first and last trim fraction are dropped (settling of the sensor and the
+ * wake) and the rest averaged. */
+typedef struct {
+	double window;       /* s (0.5)                      */
+	double accel_max;    /* m/s^2 (0.02)                 */
+	double min_duration; /* s (2)                        */
+	double trim;         /* fraction at each end (0.2)   */
+} whisker_split_opts;
+void whisker_split_defaults(whisker_split_opts *o);
+
+typedef struct {
+	size_t i0, i1;           /* averaged samples [i0, i1)           */
+	double t0, t1;           /* their first and last time, s        */
+	double U, v, sd_U, sd_v; /* means and sample SDs                */
+} whisker_tow_run;
+
+/* t strictly increasing.  *runs is malloc'ed (free()); *nruns may be 0
+ * only with WHISKER_ENOSOLUTION ("no steady run").  noise (may be NULL):
+ * pooled within-run SD of v, the reading noise of one sample. */
+whisker_status whisker_tow_split(const double *t, const double *U,
+                                 const double *v, size_t n,
+                                 const whisker_split_opts *o,
+                                 whisker_tow_run **runs, size_t *nruns,
+                                 double *noise, whisker_error *err);
+
+/* --- inverse: voltage -> theta, U, u_U ----------------------------------- */
+
+typedef struct {
+	double a, v0, var_a, var_v0, cov_a_v0; /* the tow fit                 */
+	double Cl;           /* C l, V/rad (NAN: theta not computed)           */
+	double noise;        /* reading noise SD of one value, V (0: none)     */
+	double m;            /* readings averaged into one value (1)           */
+	double U_min;        /* threshold speed, m/s (NAN: no flag)            */
+} whisker_inverse;
+
+/* theta = (v - v0)/(C l); U = sign(x) sqrt(|x|), x = (v - v0)/a (both
+ * flow directions); u_U: the inverse-prediction uncertainty (chemCal
+ * style: u_x^2 = (noise^2/m + var_v0 + x^2 var_a + 2 x cov)/a^2) mapped
+ * through the square root as half the width of g(x +- u_x), which is the
+ * first-order u_x/(2|U|) when |U| >> u_U and stays finite at U = 0.
+ * Returns 1 when |U| < U_min (below threshold), else 0. */
+int whisker_calib_invert(const whisker_inverse *c, double v, double *theta,
+                         double *U, double *u_U);
+
+/* --- Butterworth low-pass ---------------------------------------------- */
+
+/* Order 1..WHISKER_LP_MAXORDER, designed by the bilinear transform with a
+ * pre-warped cut-off (|H| = 1/sqrt 2 at fc exactly), second-order sections
+ * in double precision (transposed direct form II), unit DC gain. */
+#define WHISKER_LP_MAXORDER 16
+typedef struct {
+	int order, nsec;
+	double fc, fs;
+	double b[WHISKER_LP_MAXORDER / 2 + 1][3], a[WHISKER_LP_MAXORDER / 2 + 1][3];
+	double z[WHISKER_LP_MAXORDER / 2 + 1][2];
+	int primed;
+} whisker_lowpass;
+
+/* WHISKER_EUSAGE: order out of range, fs not positive, fc not in
+ * (0, fs/2). */
+whisker_status whisker_lowpass_design(whisker_lowpass *lp, int order,
+                                      double fc, double fs, whisker_error *err);
+/* Causal filtering of a stream, one sample at a time; the first sample
+ * sets the state to steady state at that value (no start-up step). */
+double whisker_lowpass_step(whisker_lowpass *lp, double x);
+void whisker_lowpass_reset(whisker_lowpass *lp);
+/* Zero-phase (forward-backward) filtering of a whole record: |H|^2, no
+ * lag; the ends are padded by odd reflection and start in steady state.
+ * x and y may be the same array.  WHISKER_ENOMEM. */
+whisker_status whisker_lowpass_filtfilt(const whisker_lowpass *lp,
+                                        const double *x, double *y, size_t n,
+                                        whisker_error *err);
+/* Magnitude and phase (rad) of one causal pass at frequency f, Hz. */
+void whisker_lowpass_response(const whisker_lowpass *lp, double f,
+                              double *mag, double *phase);
+
+/* --- the calibration record ---------------------------------------------- */
+
+/* Every fitted value with its u_ column and the settings it came from; all
+ * doubles (NAN: not fitted), so that one column table reads and writes it. */
+typedef struct {
+	/* bench */
+	double C, u_C, v0_bench, u_v0_bench, follicle_length;
+	double r2_bench, s_bench, linearity, hysteresis, repeatability;
+	double angle_min, angle_max, n_bench, sweeps;
+	/* tow */
+	double a, u_a, v0, u_v0, cov_a_v0, r2_tow, s_tow, dof_tow, dof_a, dof_v0;
+	double runs, speeds, speed_lo, speed_hi, weighted, repeat_sd, noise;
+	double cd_eff, u_cd_eff, cd_ratio, a_pred;
+	/* settings */
+	double window, accel_max, min_duration, trim;
+} whisker_calibration;
+
+void whisker_calibration_init(whisker_calibration *c); /* all NAN */
+void whisker_calibration_from_bench(whisker_calibration *c,
+                                    const whisker_bench_fit *b, double ell);
+void whisker_calibration_from_tow(whisker_calibration *c,
+                                  const whisker_tow_fit *t);
+
+typedef struct {
+	const char *name, *unit, *help;
+	size_t offset;       /* of the double in whisker_calibration */
+} whisker_calib_column;
+size_t whisker_calib_column_count(void);
+const whisker_calib_column *whisker_calib_column_get(size_t i);
+long whisker_calib_column_lookup(const char *name); /* -1: unknown */
+double whisker_calib_value(const whisker_calibration *c, size_t i);
+
+/* Read the first row of a calibration file (CSV/TSV with a header, or one
+ * JSON object per line as the writers make; NULL or "-": standard input).
+ * Known columns are converted from their header units; others ignored;
+ * empty or null cells are NAN.  WHISKER_EDATA when neither a nor C is
+ * present. */
+whisker_status whisker_calibration_read(const char *path,
+                                        whisker_calibration *c,
+                                        whisker_error *err);
+/* The inverse of a calibration: needs a, v0 (and C, follicle_length for
+ * theta); noise: SD of one reading (NAN: the record's noise, else 0). */
+whisker_status whisker_calibration_inverse(const whisker_calibration *c,
+                                           double noise, double U_min,
+                                           whisker_inverse *inv,
+                                           whisker_error *err);
+
+/* --- datasheet figures ------------------------------------------------- */
+
+typedef struct {
+	double dv;           /* resolution, V (NAN: from noise)                */
+	double noise;        /* noise SD of a still-water record, V (NAN)      */
+	double k_noise;      /* dv = k_noise noise when dv is not given (2)    */
+	double theta_max;    /* max-angle, rad (NAN: no angle limit)           */
+	double v_sat;        /* saturation voltage, V (NAN: none)              */
+	const double *speeds;/* speeds for S, dU and u_U (may be NULL)         */
+	size_t nspeeds;
+} whisker_report_opts;
+void whisker_report_defaults(whisker_report_opts *o);
+
+typedef struct {
+	double dv;               /* resolution used, V                        */
+	double umin, umax;       /* threshold and saturation speeds, m/s      */
+	double u_umin;           /* from u_a (and u_dv = 0)                   */
+	double range, span;      /* umax/umin, umax - umin                    */
+	double range_check;      /* sqrt(C l theta_max/dv) (5.6) when theta_max sets umax */
+	int umax_by;             /* 1 angle, 2 voltage, 0 none                */
+	/* per speed (caller's arrays of nspeeds, may be NULL) */
+	double *S, *u_S;         /* sensitivity dv/dU = 2 a |U|, V s/m        */
+	double *dU;              /* resolution dv/(2 |a| |U|), m/s            */
+	double *u_U;             /* inverse-prediction uncertainty at U, m/s  */
+} whisker_report;
+
+/* WHISKER_EUSAGE: no tow coefficient a, no resolution and no noise. */
+whisker_status whisker_calib_report(const whisker_calibration *c,
+                                    const whisker_report_opts *o,
+                                    whisker_report *r, whisker_error *err);
+/* Noise of a still-water record: mean and SD about it (n >= 2). */
+whisker_status whisker_noise_sd(const double *v, size_t n, double *mean,
+                                double *sd, whisker_error *err);
+
+
 #ifdef __cplusplus
 }
 #endif

@@ -318,10 +318,8 @@ static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
 	p->f_bend = whisker_bending_frequency(dsg);
 
 	/* section 6: umax from theta_max (and v_sat), umin from dv */
-	p->umax = (fl->rho * fl->cd > 0) ? sqrt(s->theta_max * p->K / (0.5 * fl->rho * fl->cd * Md)) : NAN;
-	if (isfinite(s->v_sat) && p->a > 0)
-		p->umax = fmin(p->umax, sqrt(s->v_sat / p->a));
-	p->umin = (isfinite(s->dv) && p->a > 0) ? sqrt(s->dv / p->a) : NAN;
+	whisker_speed_limits(p->a, 0, 0.5 * fl->rho * fl->cd * Md, p->K, s->theta_max,
+	                     s->v_sat, s->dv, &p->umin, &p->umax);
 	p->u_cf = p->fn * g->d / fl->St;
 	p->u_il = p->fn * g->d / (2 * fl->St);
 	/* linearised in-line hydrodynamic damping, rho cd U int d z^2 dz */
