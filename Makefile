@@ -86,7 +86,7 @@ $(B)/bench/%: bench/%.c $(B)/libwhisker.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS)
 # seeded generator of the synthetic logs (closed forms, no libwhisker)
-$(B)/bin/whisker-gen: tests/gen/whisker-gen.c tests/gen/synth.h
+$(B)/bin/whisker-gen: tests/gen/whisker-gen.c $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< -lm
 

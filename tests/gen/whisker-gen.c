@@ -3,11 +3,20 @@
  *
  *   whisker-gen impulse [key=value ...]   t[s],theta[rad] ring-down
  *   whisker-gen scale   [key=value ...]   angle[rad],load[g],phase
+ *   whisker-gen bench   [key=value ...]   angle[rad],v[V],phase,sweep
+ *   whisker-gen tow     [key=value ...]   run,U[m/s],v[V] (steady runs)
+ *   whisker-gen towraw  [key=value ...]   t[s],U[m/s],v[V] (raw record)
+ *   whisker-gen stream  [key=value ...]   t[s],v[V],U_true[m/s]
  *
  * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter seed
  * scale keys:   K T0 hyst arm theta_max npts quant_g noise_g seed
+ * bench keys:   C ell v0 quad hyst theta_max npts nsweeps noise seed
+ * tow keys:     a v0 U_lo U_hi nspeeds repeats reverse noise noise_rel seed
+ * towraw keys:  a v0 speeds=u1,u2,... fs accel hold rest noise noise_U seed
+ * stream keys:  a v0 U0 U1 f fs n noise seed (closed forms: synth_calib.h)
  * The comment header records the command and the true parameters. */
 #include "synth.h"
+#include "synth_calib.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,16 +36,147 @@ static int set(const char *kv, const char *key, double *v)
 	return 1;
 }
 
+static void unknown(const char *kv)
+{
+	fprintf(stderr, "whisker-gen: unknown key %s\n", kv);
+	exit(64);
+}
+
+/* the calibration logs (synth_calib.h) */
+static int gen_calib(int kind, int argc, char **argv)
+{
+	if (kind == 2) {
+		double C = 25, ell = 0.018, v0 = 0.1, quad = 0, hyst = 0, tmax = 0.27, npts = 10, nsw = 3,
+		       noise = 1e-4, seed = 1;
+		for (int i = 2; i < argc; i++)
+			if (!(set(argv[i], "C", &C) || set(argv[i], "ell", &ell) || set(argv[i], "v0", &v0) ||
+			      set(argv[i], "quad", &quad) || set(argv[i], "hyst", &hyst) ||
+			      set(argv[i], "theta_max", &tmax) || set(argv[i], "npts", &npts) ||
+			      set(argv[i], "nsweeps", &nsw) || set(argv[i], "noise", &noise) || set(argv[i], "seed", &seed)))
+				unknown(argv[i]);
+		if (npts < 2 || nsw < 1) {
+			fprintf(stderr, "whisker-gen: bench needs npts >= 2 and nsweeps >= 1\n");
+			return 64;
+		}
+		synth_bench_p p = { C, ell, v0, quad, hyst, tmax, (size_t)npts, (size_t)nsw, noise, (uint64_t)seed };
+		size_t m = synth_bench_rows(&p);
+		double *th = malloc(m * sizeof *th), *v = malloc(m * sizeof *v);
+		int *ph = malloc(m * sizeof *ph);
+		long *sw = malloc(m * sizeof *sw);
+		if (!th || !v || !ph || !sw)
+			return 71;
+		synth_bench(&p, th, v, ph, sw);
+		printf("# truth: v = v0 + C l angle + quad angle^2 (+ hyst sin(pi angle/theta_max) unloading) + N(0, noise^2)\n");
+		printf("# truth: C = %.17g V/m, l = %.17g m (slope C l = %.17g V/rad), v0 = %.17g V, quad = %.17g V/rad2, hyst = %.17g V, noise = %g V\n",
+		       C, ell, C * ell, v0, quad, hyst, noise);
+		printf("angle[rad],v[V],phase,sweep\n");
+		for (size_t i = 0; i < m; i++)
+			printf("%.9g,%.12g,%s,%ld\n", th[i], v[i], ph[i] > 0 ? "load" : "unload", sw[i]);
+		free(th); free(v); free(ph); free(sw);
+	} else if (kind == 3) {
+		double a = 3e-3, v0 = 0.05, lo = 0.1, hi = 1.0, ns = 10, rep = 3, rev = 0, noise = 2e-5, nrel = 0, seed = 1;
+		for (int i = 2; i < argc; i++)
+			if (!(set(argv[i], "a", &a) || set(argv[i], "v0", &v0) || set(argv[i], "U_lo", &lo) ||
+			      set(argv[i], "U_hi", &hi) || set(argv[i], "nspeeds", &ns) || set(argv[i], "repeats", &rep) ||
+			      set(argv[i], "reverse", &rev) || set(argv[i], "noise", &noise) ||
+			      set(argv[i], "noise_rel", &nrel) || set(argv[i], "seed", &seed)))
+				unknown(argv[i]);
+		if (ns < 1 || rep < 1) {
+			fprintf(stderr, "whisker-gen: tow needs nspeeds >= 1 and repeats >= 1\n");
+			return 64;
+		}
+		synth_tow_p p = { a, v0, lo, hi, (size_t)ns, (size_t)rep, rev != 0, noise, nrel, (uint64_t)seed };
+		size_t m = synth_tow_rows(&p);
+		double *U = malloc(m * sizeof *U), *v = malloc(m * sizeof *v);
+		long *run = malloc(m * sizeof *run);
+		if (!U || !v || !run)
+			return 71;
+		synth_tow(&p, U, v, run);
+		printf("# truth: v = v0 + a U|U| + N(0, noise^2 + (noise_rel a U^2)^2), one row per steady run, shuffled\n");
+		printf("# truth: a = %.17g V s2/m2, v0 = %.17g V, noise = %g V, noise_rel = %g\n", a, v0, noise, nrel);
+		printf("run,U[m/s],v[V]\n");
+		for (size_t i = 0; i < m; i++)
+			printf("%ld,%.9g,%.12g\n", run[i], U[i], v[i]);
+		free(U); free(v); free(run);
+	} else if (kind == 4) {
+		double a = 3e-3, v0 = 0.05, fs = 50, acc = 0.5, hold = 8, rest = 5, noise = 1e-4, nu = 1e-3, seed = 1;
+		double sp[64] = { 0.2, 0.4, 0.6, 0.8, 1.0 };
+		size_t nsp = 5;
+		for (int i = 2; i < argc; i++) {
+			if (!strncmp(argv[i], "speeds=", 7)) {
+				char *q = argv[i] + 7, *e;
+				nsp = 0;
+				while (*q && nsp < 64) {
+					sp[nsp++] = strtod(q, &e);
+					if (e == q || (*e && *e != ',')) {
+						fprintf(stderr, "whisker-gen: bad speeds list %s\n", argv[i]);
+						return 64;
+					}
+					q = *e ? e + 1 : e;
+				}
+				continue;
+			}
+			if (!(set(argv[i], "a", &a) || set(argv[i], "v0", &v0) || set(argv[i], "fs", &fs) ||
+			      set(argv[i], "accel", &acc) || set(argv[i], "hold", &hold) || set(argv[i], "rest", &rest) ||
+			      set(argv[i], "noise", &noise) || set(argv[i], "noise_U", &nu) || set(argv[i], "seed", &seed)))
+				unknown(argv[i]);
+		}
+		synth_towraw_p p = { a, v0, sp, nsp, fs, acc, hold, rest, noise, nu, (uint64_t)seed };
+		size_t m = synth_towraw_rows(&p);
+		double *t = malloc(m * sizeof *t), *U = malloc(m * sizeof *U), *v = malloc(m * sizeof *v);
+		if (!t || !U || !v)
+			return 71;
+		synth_towraw(&p, t, U, v);
+		printf("# truth: rest %g s, then per speed a ramp at %g m/s2, a hold of %g s, a ramp down, a rest of %g s\n", rest, acc, hold, rest);
+		printf("# truth: v = v0 + a U|U| + N(0, noise^2) (U without its noise); a = %.17g V s2/m2, v0 = %.17g V, noise = %g V, noise_U = %g m/s\n",
+		       a, v0, noise, nu);
+		printf("# truth: speeds");
+		for (size_t i = 0; i < nsp; i++)
+			printf(" %g", sp[i]);
+		printf(" m/s\nt[s],U[m/s],v[V]\n");
+		for (size_t i = 0; i < m; i++)
+			printf("%.9g,%.9g,%.12g\n", t[i], U[i], v[i]);
+		free(t); free(U); free(v);
+	} else {
+		double a = 3e-3, v0 = 0.05, U0 = 0.3, U1 = 0.5, f = 0.2, fs = 100, n = 2000, noise = 0, seed = 1;
+		for (int i = 2; i < argc; i++)
+			if (!(set(argv[i], "a", &a) || set(argv[i], "v0", &v0) || set(argv[i], "U0", &U0) ||
+			      set(argv[i], "U1", &U1) || set(argv[i], "f", &f) || set(argv[i], "fs", &fs) ||
+			      set(argv[i], "n", &n) || set(argv[i], "noise", &noise) || set(argv[i], "seed", &seed)))
+				unknown(argv[i]);
+		synth_stream_p p = { a, v0, U0, U1, f, fs, (size_t)n, noise, (uint64_t)seed };
+		double *t = malloc(p.n * sizeof *t), *U = malloc(p.n * sizeof *U), *v = malloc(p.n * sizeof *v);
+		if (!t || !U || !v)
+			return 71;
+		synth_stream(&p, t, v, U);
+		printf("# truth: U(t) = U0 + U1 sin(2 pi f t), v = v0 + a U|U| + N(0, noise^2)\n");
+		printf("# truth: a = %.17g V s2/m2, v0 = %.17g V, U0 = %g m/s, U1 = %g m/s, f = %g Hz, noise = %g V\n",
+		       a, v0, U0, U1, f, noise);
+		printf("t[s],v[V],U_true[m/s]\n");
+		for (size_t i = 0; i < p.n; i++)
+			printf("%.9g,%.17g,%.17g\n", t[i], v[i], U[i]);
+		free(t); free(U); free(v);
+	}
+	return ferror(stdout) || fflush(stdout) ? 74 : 0;
+}
+
 int main(int argc, char **argv)
 {
-	if (argc < 2 || (strcmp(argv[1], "impulse") && strcmp(argv[1], "scale"))) {
-		fprintf(stderr, "usage: whisker-gen impulse|scale [key=value ...]\n");
+	static const char *const kinds[] = { "impulse", "scale", "bench", "tow", "towraw", "stream", NULL };
+	int kind = -1;
+	for (int i = 0; argc >= 2 && kinds[i]; i++)
+		if (!strcmp(argv[1], kinds[i]))
+			kind = i;
+	if (kind < 0) {
+		fprintf(stderr, "usage: whisker-gen impulse|scale|bench|tow|towraw|stream [key=value ...]\n");
 		return 64;
 	}
 	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
 	for (int i = 1; i < argc; i++)
 		printf(" %s", argv[i]);
 	printf("\n");
+	if (kind >= 2)
+		return gen_calib(kind, argc, argv);
 	if (!strcmp(argv[1], "impulse")) {
 		double fs = 5000, n = 5000, t_pre = 0.05, A = 0.01, fn = 64.82, zeta = 0.06222,
 		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1;
