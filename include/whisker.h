@@ -1190,8 +1190,8 @@ void whisker_lowpass_response(const whisker_lowpass *lp, double f,
 
 /* --- the calibration record ---------------------------------------------- */
 
-/* Every fitted value with its u_ column and the settings it came from; all
- * doubles (NAN: not fitted), so that one column table reads and writes it. */
+/* Every fitted value with its u_ column and the settings it came from
+ * (NAN: not fitted), written and read through one column table. */
 typedef struct {
 	/* bench */
 	double C, u_C, v0_bench, u_v0_bench, follicle_length;
@@ -1203,22 +1203,21 @@ typedef struct {
 	double cd_eff, u_cd_eff, cd_ratio, a_pred;
 	/* settings */
 	double window, accel_max, min_duration, trim;
+	whisker_warnings warn;   /* of the fits (column "warnings")        */
 } whisker_calibration;
 
-void whisker_calibration_init(whisker_calibration *c); /* all NAN */
+void whisker_calibration_init(whisker_calibration *c); /* all NAN, no warnings */
 void whisker_calibration_from_bench(whisker_calibration *c,
                                     const whisker_bench_fit *b, double ell);
 void whisker_calibration_from_tow(whisker_calibration *c,
                                   const whisker_tow_fit *t);
 
-typedef struct {
-	const char *name, *unit, *help;
-	size_t offset;       /* of the double in whisker_calibration */
-} whisker_calib_column;
-size_t whisker_calib_column_count(void);
-const whisker_calib_column *whisker_calib_column_get(size_t i);
-long whisker_calib_column_lookup(const char *name); /* -1: unknown */
-double whisker_calib_value(const whisker_calibration *c, size_t i);
+/* The record's columns (numbers, then "warnings"); the bench table is its
+ * bench part and "warnings" (what whisker-calib bench writes). */
+const whisker_column *whisker_calib_columns(size_t *n);
+const whisker_column *whisker_calib_bench_columns(size_t *n);
+/* A numeric column of the record by name (case-insensitive); -1: none. */
+long whisker_calib_column_lookup(const char *name);
 
 /* Read the first row of a calibration file (CSV/TSV with a header, or one
  * JSON object per line as the writers make; NULL or "-": standard input).
@@ -1243,28 +1242,52 @@ typedef struct {
 	double k_noise;      /* dv = k_noise noise when dv is not given (2)    */
 	double theta_max;    /* max-angle, rad (NAN: no angle limit)           */
 	double v_sat;        /* saturation voltage, V (NAN: none)              */
-	const double *speeds;/* speeds for S, dU and u_U (may be NULL)         */
-	size_t nspeeds;
 } whisker_report_opts;
 void whisker_report_defaults(whisker_report_opts *o);
 
+enum { WHISKER_UMAX_NONE = 0, WHISKER_UMAX_ANGLE = 1, WHISKER_UMAX_VOLTAGE = 2 };
+
 typedef struct {
 	double dv;               /* resolution used, V                        */
-	double umin, umax;       /* threshold and saturation speeds, m/s      */
-	double u_umin;           /* from u_a (and u_dv = 0)                   */
+	double noise;            /* reading noise used for u_U, V             */
+	double umin, u_umin;     /* threshold speed sqrt(dv/|a|), m/s; u from u_a */
+	double umax;             /* saturation speed, m/s (NAN: no limit)     */
+	int umax_by;             /* WHISKER_UMAX_*                            */
 	double range, span;      /* umax/umin, umax - umin                    */
 	double range_check;      /* sqrt(C l theta_max/dv) (5.6) when theta_max sets umax */
-	int umax_by;             /* 1 angle, 2 voltage, 0 none                */
-	/* per speed (caller's arrays of nspeeds, may be NULL) */
-	double *S, *u_S;         /* sensitivity dv/dU = 2 a |U|, V s/m        */
-	double *dU;              /* resolution dv/(2 |a| |U|), m/s            */
-	double *u_U;             /* inverse-prediction uncertainty at U, m/s  */
+	whisker_inverse inv;     /* the inverse behind u_U                    */
+	double u_a;
 } whisker_report;
 
-/* WHISKER_EUSAGE: no tow coefficient a, no resolution and no noise. */
+/* The figures at one speed U. */
+typedef struct {
+	double speed;            /* m/s                                      */
+	double S, u_S;           /* sensitivity dv/dU = 2 a |U|, V s/m        */
+	double dU;               /* resolution dv/(2 |a| |U|), m/s            */
+	double u_U;              /* inverse-prediction uncertainty of U, m/s  */
+	double theta, v;         /* deflection and voltage at U               */
+} whisker_report_speed;
+
+/* WHISKER_EUSAGE: no tow coefficient a, no resolution and no noise.  The
+ * reading noise for u_U: o->noise, else the record's noise, else
+ * dv/k_noise. */
 whisker_status whisker_calib_report(const whisker_calibration *c,
                                     const whisker_report_opts *o,
                                     whisker_report *r, whisker_error *err);
+void whisker_calib_report_at(const whisker_report *r, double U,
+                             whisker_report_speed *out);
+const whisker_column *whisker_report_columns(size_t *n);
+const whisker_column *whisker_report_speed_columns(size_t *n);
+
+/* One sample of a calibrated stream (whisker-calib apply). */
+typedef struct {
+	double t, v, v_filtered, theta, U, u_U;
+	int below;               /* |U| < U_min                               */
+	int has_flag;            /* a threshold is known                      */
+	int has_filter;          /* v_filtered holds the low-pass output      */
+} whisker_apply_row;
+const whisker_column *whisker_apply_columns(size_t *n);
+
 /* Noise of a still-water record: mean and SD about it (n >= 2). */
 whisker_status whisker_noise_sd(const double *v, size_t n, double *mean,
                                 double *sd, whisker_error *err);

@@ -1107,79 +1107,94 @@ void whisker_lowpass_response(const whisker_lowpass *lp, double f,
 /* ------------------------------------------------------------------ */
 
 #define CF(f) offsetof(whisker_calibration, f)
-static const whisker_calib_column columns[] = {
-	{ "C", "V/m", "calibration constant of v = v0 + C l theta (bench)", CF(C) },
-	{ "u_C", "V/m", "standard uncertainty of C", CF(u_C) },
-	{ "v0_bench", "V", "bench offset voltage", CF(v0_bench) },
-	{ "u_v0_bench", "V", "standard uncertainty of v0_bench", CF(u_v0_bench) },
-	{ "follicle_length", "m", "follicle length l used for C = slope/l", CF(follicle_length) },
-	{ "r2_bench", "1", "R^2 of the bench line", CF(r2_bench) },
-	{ "s_bench", "V", "residual standard deviation of the bench line", CF(s_bench) },
-	{ "linearity", "1", "largest residual of the bench line, % of full-scale output", CF(linearity) },
-	{ "hysteresis", "1", "largest unloading - loading difference, % of full-scale output", CF(hysteresis) },
-	{ "repeatability", "1", "spread of the sweeps' lines, % of full-scale output", CF(repeatability) },
-	{ "angle_min", "rad", "smallest bench angle", CF(angle_min) },
-	{ "angle_max", "rad", "largest bench angle", CF(angle_max) },
-	{ "n_bench", "1", "bench rows fitted", CF(n_bench) },
-	{ "sweeps", "1", "bench sweeps", CF(sweeps) },
-	{ "a", "V s2/m2", "tow coefficient of v = v0 + a U|U|", CF(a) },
-	{ "u_a", "V s2/m2", "standard uncertainty of a", CF(u_a) },
-	{ "v0", "V", "tow offset voltage (still water)", CF(v0) },
-	{ "u_v0", "V", "standard uncertainty of v0", CF(u_v0) },
-	{ "cov_a_v0", "V2 s2/m2", "covariance of a and v0", CF(cov_a_v0) },
-	{ "r2_tow", "1", "R^2 of the tow fit", CF(r2_tow) },
-	{ "s_tow", "V", "residual standard deviation of a run", CF(s_tow) },
-	{ "dof_tow", "1", "degrees of freedom of the tow fit (runs - 2)", CF(dof_tow) },
-	{ "dof_a", "1", "effective degrees of freedom of u_a (95 % interval: Student t)", CF(dof_a) },
-	{ "dof_v0", "1", "effective degrees of freedom of u_v0", CF(dof_v0) },
-	{ "runs", "1", "tow runs fitted", CF(runs) },
-	{ "speeds", "1", "distinct tow speeds", CF(speeds) },
-	{ "speed_lo", "m/s", "lowest tow speed", CF(speed_lo) },
-	{ "speed_hi", "m/s", "highest tow speed", CF(speed_hi) },
-	{ "weighted", "1", "1: weighted by per-speed repeatability", CF(weighted) },
-	{ "repeat_sd", "V", "pooled run-to-run SD at one speed", CF(repeat_sd) },
-	{ "noise", "V", "reading noise of one sample (raw record, within runs)", CF(noise) },
-	{ "cd_eff", "1", "effective drag coefficient of eq 2", CF(cd_eff) },
-	{ "u_cd_eff", "1", "standard uncertainty of cd_eff", CF(u_cd_eff) },
-	{ "cd_ratio", "1", "cd_eff over the module's drag coefficient (eq 2 prediction)", CF(cd_ratio) },
-	{ "a_pred", "V s2/m2", "a predicted by eq 2 for the module", CF(a_pred) },
-	{ "window", "s", "steady-run rule: slope window", CF(window) },
-	{ "accel_max", "m/s2", "steady-run rule: largest |dU/dt|", CF(accel_max) },
-	{ "min_duration", "s", "steady-run rule: shortest run", CF(min_duration) },
-	{ "trim", "1", "steady-run rule: fraction dropped at each end", CF(trim) },
+#define NUMC(name, unit, help, f) { name, unit, help, WHISKER_COL_NUM, CF(f), 0, NULL }
+#define BENCH_COLUMNS \
+	NUMC("C", "V/m", "calibration constant of v = v0 + C l theta (bench)", C), \
+	NUMC("u_C", "V/m", "standard uncertainty of C", u_C), \
+	NUMC("v0_bench", "V", "bench offset voltage", v0_bench), \
+	NUMC("u_v0_bench", "V", "standard uncertainty of v0_bench", u_v0_bench), \
+	NUMC("follicle_length", "m", "follicle length l of C = slope/l", follicle_length), \
+	NUMC("r2_bench", "1", "R^2 of the bench line", r2_bench), \
+	NUMC("s_bench", "V", "residual standard deviation of the bench line", s_bench), \
+	NUMC("linearity", "1", "largest residual of the bench line, % of full-scale output", linearity), \
+	NUMC("hysteresis", "1", "largest unloading - loading difference, % of full-scale output", hysteresis), \
+	NUMC("repeatability", "1", "spread of the sweeps' lines, % of full-scale output", repeatability), \
+	NUMC("angle_min", "rad", "smallest bench angle", angle_min), \
+	NUMC("angle_max", "rad", "largest bench angle", angle_max), \
+	NUMC("n_bench", "1", "bench rows fitted", n_bench), \
+	NUMC("sweeps", "1", "bench sweeps", sweeps)
+#define WARN_COLUMN { "warnings", NULL, "warning codes of the fits", WHISKER_COL_WARN, CF(warn), 0, NULL }
+static const whisker_column calib_cols[] = {
+	BENCH_COLUMNS,
+	NUMC("a", "V s2/m2", "tow coefficient of v = v0 + a U|U|", a),
+	NUMC("u_a", "V s2/m2", "standard uncertainty of a", u_a),
+	NUMC("v0", "V", "tow offset voltage (still water)", v0),
+	NUMC("u_v0", "V", "standard uncertainty of v0", u_v0),
+	NUMC("cov_a_v0", "V2 s2/m2", "covariance of a and v0", cov_a_v0),
+	NUMC("r2_tow", "1", "R^2 of the tow fit", r2_tow),
+	NUMC("s_tow", "V", "residual standard deviation of a run", s_tow),
+	NUMC("dof_tow", "1", "degrees of freedom of the tow fit (runs - 2)", dof_tow),
+	NUMC("dof_a", "1", "effective degrees of freedom of u_a (Student t interval)", dof_a),
+	NUMC("dof_v0", "1", "effective degrees of freedom of u_v0", dof_v0),
+	NUMC("runs", "1", "tow runs fitted", runs),
+	NUMC("speeds", "1", "distinct tow speeds", speeds),
+	NUMC("speed_lo", "m/s", "lowest tow speed", speed_lo),
+	NUMC("speed_hi", "m/s", "highest tow speed", speed_hi),
+	NUMC("weighted", "1", "1: weighted by the repeatability model", weighted),
+	NUMC("repeat_sd", "V", "pooled run-to-run SD at one speed", repeat_sd),
+	NUMC("noise", "V", "reading noise of one sample (raw record, within runs)", noise),
+	NUMC("cd_eff", "1", "effective drag coefficient of eq 2", cd_eff),
+	NUMC("u_cd_eff", "1", "standard uncertainty of cd_eff", u_cd_eff),
+	NUMC("cd_ratio", "1", "cd_eff over the module's drag coefficient (eq 2 prediction)", cd_ratio),
+	NUMC("a_pred", "V s2/m2", "a predicted by eq 2 for the module", a_pred),
+	NUMC("window", "s", "steady-run rule: slope window", window),
+	NUMC("accel_max", "m/s2", "steady-run rule: largest |dU/dt|", accel_max),
+	NUMC("min_duration", "s", "steady-run rule: shortest run", min_duration),
+	NUMC("trim", "1", "steady-run rule: fraction dropped at each end", trim),
+	WARN_COLUMN,
 };
+static const whisker_column bench_cols[] = { BENCH_COLUMNS, WARN_COLUMN };
 #undef CF
-#define NCOL (sizeof columns / sizeof columns[0])
+#define NCOL (sizeof calib_cols / sizeof calib_cols[0])
 
-size_t whisker_calib_column_count(void) { return NCOL; }
-
-const whisker_calib_column *whisker_calib_column_get(size_t i)
+const whisker_column *whisker_calib_columns(size_t *n)
 {
-	return i < NCOL ? &columns[i] : NULL;
+	*n = NCOL;
+	return calib_cols;
+}
+
+const whisker_column *whisker_calib_bench_columns(size_t *n)
+{
+	*n = sizeof bench_cols / sizeof bench_cols[0];
+	return bench_cols;
 }
 
 long whisker_calib_column_lookup(const char *name)
 {
 	for (size_t i = 0; i < NCOL; i++)
-		if (!strcasecmp(columns[i].name, name))
+		if (calib_cols[i].kind == WHISKER_COL_NUM && !strcasecmp(calib_cols[i].name, name))
 			return (long)i;
 	return -1;
 }
 
-double whisker_calib_value(const whisker_calibration *c, size_t i)
-{
-	return i < NCOL ? *(const double *)((const char *)c + columns[i].offset) : NAN;
-}
-
 static double *calib_field(whisker_calibration *c, size_t i)
 {
-	return (double *)((char *)c + columns[i].offset);
+	return (double *)((char *)c + calib_cols[i].offset);
 }
 
 void whisker_calibration_init(whisker_calibration *c)
 {
+	memset(c, 0, sizeof *c);
 	for (size_t i = 0; i < NCOL; i++)
-		*calib_field(c, i) = NAN;
+		if (calib_cols[i].kind == WHISKER_COL_NUM)
+			*calib_field(c, i) = NAN;
+}
+
+static void merge_warnings(whisker_warnings *to, const whisker_warnings *from)
+{
+	for (int k = 1; k < WHISKER_NWARN; k++)
+		if (from->mask & (1u << k))
+			whisker_warn(to, k, (from->severe >> k) & 1, "%s", from->text[k]);
 }
 
 void whisker_calibration_from_bench(whisker_calibration *c,
@@ -1199,6 +1214,7 @@ void whisker_calibration_from_bench(whisker_calibration *c,
 	c->angle_max = b->angle_max;
 	c->n_bench = (double)b->n;
 	c->sweeps = (double)b->nsweeps;
+	merge_warnings(&c->warn, &b->warn);
 }
 
 void whisker_calibration_from_tow(whisker_calibration *c,
@@ -1220,6 +1236,7 @@ void whisker_calibration_from_tow(whisker_calibration *c,
 	c->speed_hi = t->U_hi;
 	c->weighted = t->weighted;
 	c->repeat_sd = t->repeat_sd;
+	merge_warnings(&c->warn, &t->warn);
 }
 
 /* a JSON line: {"key": number|null|"text"|true|false, ...}, flat */
@@ -1288,7 +1305,7 @@ static whisker_status read_json(const char *s, const char *path, long line,
 			} else if (unit[0]) {
 				double sc, off;
 				whisker_error sub;
-				if (whisker_unit_factor(unit, columns[col].unit, &sc, &off, &sub))
+				if (whisker_unit_factor(unit, calib_cols[col].unit, &sc, &off, &sub))
 					return whisker_fail(err, WHISKER_EDATA, path, line, key, "%s", sub.msg);
 				x = x * sc + off;
 			}
@@ -1356,7 +1373,7 @@ whisker_status whisker_calibration_read(const char *path,
 		}
 		for (size_t j = 0; j < nc; j++) {
 			map[j] = whisker_calib_column_lookup(whisker_csv_colname(csv, j));
-			if (map[j] >= 0 && (st = whisker_csv_set_unit(csv, j, columns[map[j]].unit, err)))
+			if (map[j] >= 0 && (st = whisker_csv_set_unit(csv, j, calib_cols[map[j]].unit, err)))
 				goto csv_out;
 		}
 		st = whisker_csv_next(csv, &got, err);
@@ -1411,7 +1428,6 @@ whisker_status whisker_calibration_inverse(const whisker_calibration *c,
 
 void whisker_report_defaults(whisker_report_opts *o)
 {
-	memset(o, 0, sizeof *o);
 	o->dv = o->noise = o->theta_max = o->v_sat = NAN;
 	o->k_noise = 2;
 }
@@ -1442,13 +1458,12 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
                                     const whisker_report_opts *o,
                                     whisker_report *r, whisker_error *err)
 {
-	whisker_inverse inv;
 	whisker_status st;
-	double a = c->a, b = NAN, noise;
+	double a = c->a, stiff;
 
-	r->dv = r->umin = r->umax = r->u_umin = r->range = r->span = r->range_check = NAN;
-	r->umax_by = 0;
-	if ((st = whisker_calibration_inverse(c, NAN, NAN, &inv, err)))
+	memset(r, 0, sizeof *r);
+	r->dv = r->noise = r->umin = r->umax = r->u_umin = r->range = r->span = r->range_check = NAN;
+	if ((st = whisker_calibration_inverse(c, NAN, NAN, &r->inv, err)))
 		return st;
 	if (isfinite(o->dv) && o->dv > 0)
 		r->dv = o->dv;
@@ -1457,35 +1472,92 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 	else
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
 		                    "the threshold speed needs a resolution (--resolution) or the noise of a still-water record");
-	/* reading noise for the inverse prediction: measured, else dv/k */
-	noise = isfinite(o->noise) ? o->noise : isfinite(c->noise) ? c->noise : r->dv / o->k_noise;
-	inv.noise = noise;
+	/* reading noise of the inverse prediction: measured, else dv/k */
+	r->noise = isfinite(o->noise) ? o->noise : isfinite(c->noise) ? c->noise : r->dv / o->k_noise;
+	r->inv.noise = r->noise;
+	r->u_a = c->u_a;
 	/* theta = a U^2/(C l) */
-	b = fabs(inv.Cl);
-	whisker_speed_limits(a, inv.v0, fabs(a), b, o->theta_max, o->v_sat, r->dv, &r->umin, &r->umax);
+	stiff = fabs(r->inv.Cl);
+	whisker_speed_limits(a, r->inv.v0, fabs(a), stiff, o->theta_max, o->v_sat, r->dv, &r->umin, &r->umax);
 	if (isfinite(r->umax)) {
 		double ua;
-		whisker_speed_limits(a, inv.v0, fabs(a), b, o->theta_max, NAN, NAN, NULL, &ua);
-		r->umax_by = (isfinite(ua) && ua == r->umax) ? 1 : 2;
+		whisker_speed_limits(a, r->inv.v0, fabs(a), stiff, o->theta_max, NAN, NAN, NULL, &ua);
+		r->umax_by = (isfinite(ua) && ua == r->umax) ? WHISKER_UMAX_ANGLE : WHISKER_UMAX_VOLTAGE;
 	}
 	r->u_umin = isfinite(c->u_a) ? r->umin * c->u_a / (2 * fabs(a)) : NAN;
 	r->range = r->umax / r->umin;
 	r->span = r->umax - r->umin;
 	/* 5.6: U_max/U_min = sqrt(C l theta_max/dv) when the angle limits */
-	if (r->umax_by == 1)
-		r->range_check = sqrt(fabs(inv.Cl) * o->theta_max / r->dv);
-	for (size_t i = 0; i < o->nspeeds; i++) {
-		double U = o->speeds[i], Ug, u;
-		if (r->S)
-			r->S[i] = 2 * a * fabs(U);        /* dv/dU of a U|U| */
-		if (r->u_S)
-			r->u_S[i] = isfinite(c->u_a) ? 2 * fabs(U) * c->u_a : NAN;
-		if (r->dU)
-			r->dU[i] = U != 0 ? r->dv / (2 * fabs(a) * fabs(U)) : INFINITY; /* section 6 */
-		if (r->u_U) {
-			whisker_calib_invert(&inv, inv.v0 + a * U * fabs(U), NULL, &Ug, &u);
-			r->u_U[i] = u;
-		}
-	}
+	if (r->umax_by == WHISKER_UMAX_ANGLE)
+		r->range_check = sqrt(stiff * o->theta_max / r->dv);
 	return WHISKER_OK;
+}
+
+void whisker_calib_report_at(const whisker_report *r, double U,
+                             whisker_report_speed *out)
+{
+	const whisker_inverse *inv = &r->inv;
+	double a = inv->a, Ug;
+
+	out->speed = U;
+	out->S = 2 * a * fabs(U);                                  /* dv/dU of a U|U| */
+	out->u_S = isfinite(r->u_a) ? 2 * fabs(U) * r->u_a : NAN;
+	out->dU = U != 0 ? r->dv / (2 * fabs(a) * fabs(U)) : INFINITY; /* section 6 */
+	out->v = inv->v0 + a * U * fabs(U);
+	whisker_calib_invert(inv, out->v, &out->theta, &Ug, &out->u_U);
+}
+
+#define RF(f) offsetof(whisker_report, f)
+static const char *const umax_names[] = { "", "angle", "voltage", NULL };
+static const whisker_column report_cols[] = {
+	{ "resolution", "V", "voltage resolution dv used for the threshold", WHISKER_COL_NUM, RF(dv), 0, NULL },
+	{ "noise", "V", "reading noise used for u_U", WHISKER_COL_NUM, RF(noise), 0, NULL },
+	{ "umin", "m/s", "threshold speed sqrt(dv/|a|)", WHISKER_COL_NUM, RF(umin), 0, NULL },
+	{ "u_umin", "m/s", "standard uncertainty of umin (from u_a)", WHISKER_COL_NUM, RF(u_umin), 0, NULL },
+	{ "umax", "m/s", "saturation speed (max-angle or saturation voltage)", WHISKER_COL_NUM, RF(umax), 0, NULL },
+	{ "umax_by", NULL, "what sets umax: angle or voltage", WHISKER_COL_ENUM, RF(umax_by), 0, umax_names },
+	{ "range", "1", "dynamic range umax/umin", WHISKER_COL_NUM, RF(range), 0, NULL },
+	{ "span", "m/s", "span umax - umin", WHISKER_COL_NUM, RF(span), 0, NULL },
+	{ "range_check", "1", "sqrt(C l theta_max/dv) of section 5.6 (when the angle limits)", WHISKER_COL_NUM, RF(range_check), 0, NULL },
+};
+#undef RF
+#define SF(f) offsetof(whisker_report_speed, f)
+static const whisker_column speed_cols[] = {
+	{ "speed", "m/s", "flow speed U of this row", WHISKER_COL_NUM, SF(speed), 0, NULL },
+	{ "sensitivity", "V s/m", "sensitivity dv/dU = 2 a |U|", WHISKER_COL_NUM, SF(S), 0, NULL },
+	{ "u_sensitivity", "V s/m", "standard uncertainty of the sensitivity", WHISKER_COL_NUM, SF(u_S), 0, NULL },
+	{ "resolution_speed", "m/s", "smallest resolvable speed step dv/(2 |a| U)", WHISKER_COL_NUM, SF(dU), 0, NULL },
+	{ "u_U", "m/s", "inverse-prediction uncertainty of U read at this speed", WHISKER_COL_NUM, SF(u_U), 0, NULL },
+	{ "theta", "rad", "deflection at this speed", WHISKER_COL_NUM, SF(theta), 0, NULL },
+	{ "v", "V", "voltage at this speed", WHISKER_COL_NUM, SF(v), 0, NULL },
+};
+#undef SF
+#define AF(f) offsetof(whisker_apply_row, f)
+static const whisker_column apply_cols[] = {
+	{ "t", "s", "time, as read", WHISKER_COL_NUM, AF(t), 0, NULL },
+	{ "v", "V", "voltage, as read", WHISKER_COL_NUM, AF(v), 0, NULL },
+	{ "v_filtered", "V", "low-passed voltage (with --lowpass)", WHISKER_COL_NUM, AF(v_filtered), 1 + AF(has_filter), NULL },
+	{ "theta", "rad", "deflection (v - v0)/(C l)", WHISKER_COL_NUM, AF(theta), 0, NULL },
+	{ "U", "m/s", "flow speed from v = v0 + a U|U| (negative: reversed flow)", WHISKER_COL_NUM, AF(U), 0, NULL },
+	{ "u_U", "m/s", "inverse-prediction uncertainty of U", WHISKER_COL_NUM, AF(u_U), 0, NULL },
+	{ "below_threshold", "1", "1 when |U| is below the threshold speed", WHISKER_COL_INT, AF(below), 1 + AF(has_flag), NULL },
+};
+#undef AF
+
+const whisker_column *whisker_report_columns(size_t *n)
+{
+	*n = sizeof report_cols / sizeof report_cols[0];
+	return report_cols;
+}
+
+const whisker_column *whisker_report_speed_columns(size_t *n)
+{
+	*n = sizeof speed_cols / sizeof speed_cols[0];
+	return speed_cols;
+}
+
+const whisker_column *whisker_apply_columns(size_t *n)
+{
+	*n = sizeof apply_cols / sizeof apply_cols[0];
+	return apply_cols;
 }

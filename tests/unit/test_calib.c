@@ -506,16 +506,14 @@ static void test_report(void)
 		c.follicle_length = d.geom.ell;
 		whisker_report_opts o;
 		whisker_report r;
-		double speeds[2] = { 0.5, 2 }, S[2], uS[2], dU[2], uU[2];
+		whisker_report_speed s05, s2;
 		whisker_report_defaults(&o);
 		o.dv = dv;
 		o.theta_max = d.sens.theta_max;
-		o.speeds = speeds;
-		o.nspeeds = 2;
-		memset(&r, 0, sizeof r);
-		r.S = S; r.u_S = uS; r.dU = dU; r.u_U = uU;
 		char what[96];
 		ok(whisker_calib_report(&c, &o, &r, &e) == WHISKER_OK, "%s report runs", mods[k].m);
+		whisker_calib_report_at(&r, 0.5, &s05);
+		whisker_calib_report_at(&r, 2, &s2);
 		snprintf(what, sizeof what, "%s U_max/U_min (5.6, dtheta = 1e-3 rad)", mods[k].m);
 		is_rel(r.range, 16.43, 5e-4, what);
 		snprintf(what, sizeof what, "%s range = sqrt(C l theta_max/dv)", mods[k].m);
@@ -526,8 +524,11 @@ static void test_report(void)
 		snprintf(what, sizeof what, "%s U_min = the design's umin", mods[k].m);
 		is_rel(r.umin, p.umin, 1e-12, what);
 		is_rel(r.span, r.umax - r.umin, 1e-15, "span = U_max - U_min");
-		is_rel(S[1], 2 * p.a * 2, 1e-15, "sensitivity 2 a U at 2 m/s");
-		is_rel(dU[0], dv / (2 * p.a * 0.5), 1e-15, "resolution dv/(2 a U) at 0.5 m/s");
+		is_rel(s2.S, 2 * p.a * 2, 1e-15, "sensitivity 2 a U at 2 m/s");
+		is_rel(s2.u_S, 2 * 2 * c.u_a, 1e-15, "u of the sensitivity 2 U u_a");
+		is_rel(s05.dU, dv / (2 * p.a * 0.5), 1e-15, "resolution dv/(2 a U) at 0.5 m/s");
+		is_rel(s2.theta, p.a * 4 / (d.sens.C * d.geom.ell), 1e-12, "theta at 2 m/s = a U^2/(C l)");
+		ok(isfinite(s05.u_U) && s05.u_U > 0, "u_U at 0.5 m/s %.3g m/s", s05.u_U);
 		is_rel(r.u_umin, r.umin * 0.005, 1e-12, "u(U_min) = U_min u_a/(2a)");
 		ok(r.umax_by == 1, "the angle limits U_max");
 	}
@@ -542,7 +543,6 @@ static void test_report(void)
 		whisker_report_defaults(&o);
 		o.theta_max = 0.27;
 		o.dv = 1.6875e-4 * 0.018;
-		memset(&r, 0, sizeof r);
 		whisker_calib_report(&c, &o, &r, &e);
 		is_rel(r.range, 40, 1e-12, "dtheta = 1.6875e-4 rad: U_max/U_min = 40");
 		o.v_sat = 0.02 + 1e-4 * 4;
@@ -586,21 +586,24 @@ static void test_record(void)
 	char path[64], pj[64];
 	int good = 1;
 
+	size_t nc;
+	const whisker_column *cols = whisker_calib_columns(&nc);
 	whisker_calibration_init(&c);
-	for (size_t i = 0; i < whisker_calib_column_count(); i++)
-		*(double *)((char *)&c + whisker_calib_column_get(i)->offset) = (i % 7 == 3) ? NAN : 0.1 * (double)i + 1e-3 / 3;
+	for (size_t i = 0; i < nc; i++)
+		if (cols[i].kind == WHISKER_COL_NUM)
+			*(double *)((char *)&c + cols[i].offset) = (i % 7 == 3) ? NAN : 0.1 * (double)i + 1e-3 / 3;
+	whisker_warn(&c.warn, WHISKER_W10, 0, "test");
 	snprintf(path, sizeof path, "/tmp/test_calib_%d.csv", (int)getpid());
 	snprintf(pj, sizeof pj, "/tmp/test_calib_%d.json", (int)getpid());
 	for (int fmt = 0; fmt < 2; fmt++) {
 		whisker_writer *w;
-		size_t nc = whisker_calib_column_count();
 		const char *names[64];
 		for (size_t i = 0; i < nc; i++)
-			names[i] = whisker_calib_column_get(i)->name;
+			names[i] = cols[i].name;
 		whisker_writer_open(&w, fmt ? pj : path, fmt ? WHISKER_FMT_JSON : WHISKER_FMT_CSV, 0, &e);
 		whisker_writer_header(w, nc, names);
 		for (size_t i = 0; i < nc; i++)
-			whisker_writer_num(w, whisker_calib_value(&c, i));
+			whisker_writer_column(w, &cols[i], &c);
 		whisker_writer_endrow(w, &e);
 		whisker_writer_close(w, 1, &e);
 		if (whisker_calibration_read(fmt ? pj : path, &back, &e)) {
@@ -609,12 +612,12 @@ static void test_record(void)
 			continue;
 		}
 		for (size_t i = 0; i < nc; i++) {
-			double x = whisker_calib_value(&c, i), y = whisker_calib_value(&back, i);
-			if (!(x == y || (isnan(x) && isnan(y))))
+			double x = whisker_column_value(&cols[i], &c), y = whisker_column_value(&cols[i], &back);
+			if (cols[i].kind == WHISKER_COL_NUM && !(x == y || (isnan(x) && isnan(y))))
 				good = 0;
 		}
 	}
-	ok(good, "calibration record round-trips exactly through CSV and JSON (%zu columns)", whisker_calib_column_count());
+	ok(good, "calibration record round-trips exactly through CSV and JSON (%zu columns)", nc);
 	/* header units are converted; unknown columns ignored */
 	{
 		FILE *f = fopen(path, "w");
