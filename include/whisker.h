@@ -179,6 +179,8 @@ void whisker_writer_str(whisker_writer *w, const char *s);  /* text field */
 void whisker_writer_raw(whisker_writer *w, const char *s, size_t len); /* echoed input cell: json number if numeric */
 void whisker_writer_null(whisker_writer *w); /* empty cell / null */
 whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err);
+/* Pass the rows written so far on to the file or pipe (fflush). */
+whisker_status whisker_writer_flush(whisker_writer *w, whisker_error *err);
 /* csv/tsv: take the column names of the next whisker_writer_header but
  * print no header line (the later parts of a sharded output). */
 void whisker_writer_hide_header(whisker_writer *w);
@@ -1048,6 +1050,10 @@ whisker_status whisker_fit_bench(const double *theta, const double *v,
                                  const int *phase, const long *sweep,
                                  size_t n, const whisker_bench_opts *o,
                                  whisker_bench_fit *r, whisker_error *err);
+
+/* Ids 0..k-1 for text labels (sweep or run names), in order of first
+ * appearance, equal labels equal ids; returns k ((size_t)-1: no memory). */
+size_t whisker_calib_text_ids(const char *const *text, size_t n, long *ids);
 
 /* --- tow: steady runs, v = v0 + a U|U| --------------------------------- */
 

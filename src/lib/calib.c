@@ -243,6 +243,40 @@ static size_t dense_ids(const long *ids, size_t n, long *out)
 	return k;
 }
 
+typedef struct { const char *s; size_t i; } strpair;
+
+static int strpair_cmp(const void *pa, const void *pb)
+{
+	const strpair *a = pa, *b = pb;
+	int c = strcmp(a->s ? a->s : "", b->s ? b->s : "");
+	return c ? c : (a->i < b->i ? -1 : a->i > b->i);
+}
+
+size_t whisker_calib_text_ids(const char *const *text, size_t n, long *ids)
+{
+	strpair *p = malloc((n ? n : 1) * sizeof *p);
+	long *num = malloc((n ? n : 1) * sizeof *num);
+	size_t k = 0;
+
+	if (!p || !num) {
+		free(p);
+		free(num);
+		return (size_t)-1;
+	}
+	for (size_t i = 0; i < n; i++)
+		p[i] = (strpair){ text[i], i };
+	qsort(p, n, sizeof *p, strpair_cmp);
+	for (size_t j = 0; j < n; j++) {
+		if (j && strpair_cmp(&(strpair){ p[j].s, 0 }, &(strpair){ p[j - 1].s, 0 }))
+			k++;
+		num[p[j].i] = (long)k;
+	}
+	k = dense_ids(num, n, ids);
+	free(p);
+	free(num);
+	return k;
+}
+
 typedef struct { double x, y; } xy;
 
 static int xy_cmp(const void *pa, const void *pb)

@@ -602,6 +602,19 @@ static void note_errno(whisker_writer *w, whisker_status st)
 	}
 }
 
+/* Hand the rows so far to the file or pipe now (a live stream's
+ * --line-buffered); a memory writer keeps them. */
+whisker_status whisker_writer_flush(whisker_writer *w, whisker_error *err)
+{
+	if (w->mem)
+		return WHISKER_OK;
+	flush_buf(w);
+	errno = 0;
+	if (fflush(w->fp) != 0 || ferror(w->fp))
+		note_errno(w, WHISKER_EIO);
+	return report(w, err);
+}
+
 whisker_status whisker_writer_close(whisker_writer *w, int commit,
                                     whisker_error *err)
 {
