@@ -1051,6 +1051,12 @@ whisker_status whisker_fit_bench(const double *theta, const double *v,
                                  size_t n, const whisker_bench_opts *o,
                                  whisker_bench_fit *r, whisker_error *err);
 
+/* A phase cell of a bench or scale log ("load", "loading", "unload",
+ * "unloading", any case) as WHISKER_PHASE_LOAD/UNLOAD; a whisker_log_col
+ * parse function (WHISKER_EDATA for anything else). */
+whisker_status whisker_phase_cell(const char *cell, double *value,
+                                  whisker_error *err);
+
 /* Ids 0..k-1 for text labels (sweep or run names), in order of first
  * appearance, equal labels equal ids; returns k ((size_t)-1: no memory). */
 size_t whisker_calib_text_ids(const char *const *text, size_t n, long *ids);
@@ -1143,6 +1149,18 @@ whisker_status whisker_tow_split(const double *t, const double *U,
                                  whisker_tow_run **runs, size_t *nruns,
                                  double *noise, whisker_error *err);
 
+/* A raw record fitted: split into steady runs (whisker_tow_split), then
+ * whisker_fit_tow on the runs.  *runs (malloc'ed, may be NULL) keeps the
+ * runs and resid (nruns values, malloc'ed, may be NULL) their residuals;
+ * noise: the pooled within-run SD.  An error about a run has err->line 0. */
+whisker_status whisker_fit_tow_raw(const double *t, const double *U,
+                                   const double *v, size_t n,
+                                   const whisker_split_opts *so,
+                                   const whisker_tow_opts *to,
+                                   whisker_tow_fit *r, whisker_tow_run **runs,
+                                   size_t *nruns, double **resid,
+                                   double *noise, whisker_error *err);
+
 /* --- inverse: voltage -> theta, U, u_U ----------------------------------- */
 
 typedef struct {
@@ -1180,10 +1198,30 @@ typedef struct {
  * (0, fs/2). */
 whisker_status whisker_lowpass_design(whisker_lowpass *lp, int order,
                                       double fc, double fs, whisker_error *err);
+/* Rate of a uniformly sampled record, (n - 1)/(t[n-1] - t[0]) Hz; a step
+ * that differs from 1/fs by more than tol (relative; 0.01 when <= 0) is
+ * WHISKER_EDATA naming its sample (err->line).  n >= 2. */
+whisker_status whisker_sample_rate(const double *t, size_t n, double tol,
+                                   double *fs, whisker_error *err);
 /* Causal filtering of a stream, one sample at a time; the first sample
  * sets the state to steady state at that value (no start-up step). */
 double whisker_lowpass_step(whisker_lowpass *lp, double x);
 void whisker_lowpass_reset(whisker_lowpass *lp);
+/* A causal low-pass on a timed stream: the rate is fs when given (> 0),
+ * else that of the first step, and every later step must then match it
+ * within 1 % (WHISKER_EDATA otherwise); the first sample passes unchanged
+ * (the filter starts in steady state there). */
+typedef struct {
+	whisker_lowpass lp;
+	int order, fixed;
+	double fc, fs, tp, xp;
+	size_t n;
+} whisker_lowpass_stream;
+whisker_status whisker_lowpass_stream_init(whisker_lowpass_stream *s, int order,
+                                           double fc, double fs,
+                                           whisker_error *err);
+whisker_status whisker_lowpass_feed(whisker_lowpass_stream *s, double t,
+                                    double x, double *y, whisker_error *err);
 /* Zero-phase (forward-backward) filtering of a whole record: |H|^2, no
  * lag; the ends are padded by odd reflection and start in steady state.
  * x and y may be the same array.  WHISKER_ENOMEM. */
@@ -1217,6 +1255,15 @@ void whisker_calibration_from_bench(whisker_calibration *c,
                                     const whisker_bench_fit *b, double ell);
 void whisker_calibration_from_tow(whisker_calibration *c,
                                   const whisker_tow_fit *t);
+
+/* The bench part of src (C, follicle_length, ...) into dst. */
+void whisker_calibration_copy_bench(whisker_calibration *dst,
+                                    const whisker_calibration *src);
+/* The steady-run rule and the reading noise of a raw record. */
+void whisker_calibration_from_split(whisker_calibration *c,
+                                    const whisker_split_opts *o, double noise);
+/* cd_eff, its uncertainty, ratio and a_pred. */
+void whisker_calibration_from_cd(whisker_calibration *c, const whisker_cd_eff *cd);
 
 /* The record's columns (numbers, then "warnings"); the bench table is its
  * bench part and "warnings" (what whisker-calib bench writes). */

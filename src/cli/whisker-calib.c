@@ -179,17 +179,6 @@ static const char *const t_alias[] = { "time", NULL };
 static const char *const v_alias[] = { "voltage", NULL };
 static const char *const u_alias[] = { "speed", "velocity", NULL };
 
-static whisker_status phase_cell(const char *f, double *v, whisker_error *err)
-{
-	if (!strcasecmp(f, "load") || !strcasecmp(f, "loading"))
-		*v = WHISKER_PHASE_LOAD;
-	else if (!strcasecmp(f, "unload") || !strcasecmp(f, "unloading"))
-		*v = WHISKER_PHASE_UNLOAD;
-	else
-		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "expected load or unload: \"%s\"", f);
-	return WHISKER_OK;
-}
-
 static whisker_status read_log(options *o, const char *path, const whisker_log_col *spec, size_t n,
                                long time, whisker_log *log, whisker_error *err)
 {
@@ -218,13 +207,19 @@ static whisker_status text_ids(const whisker_log *log, size_t j, long **ids, whi
 
 typedef struct { whisker_log log; whisker_bench_fit fit; int *ph; } bench_data;
 
+static void bench_free(bench_data *b)
+{
+	whisker_log_free(&b->log);
+	free(b->ph);
+}
+
 static whisker_status fit_bench_file(options *o, const char *path, double ell, bench_data *b,
                                      whisker_error *err)
 {
 	const whisker_log_col c[4] = {
 		{ .name = "angle", .override = o->angle_col, .si_unit = "rad", .required = 1 },
 		{ .name = "v", .aliases = v_alias, .override = o->volt_col, .si_unit = "V", .required = 1 },
-		{ .name = "phase", .flags = WHISKER_LOG_TEXT, .parse = phase_cell },
+		{ .name = "phase", .flags = WHISKER_LOG_TEXT, .parse = whisker_phase_cell },
 		{ .name = "sweep", .flags = WHISKER_LOG_TEXT },
 	};
 	whisker_bench_opts bo;
@@ -245,12 +240,17 @@ static whisker_status fit_bench_file(options *o, const char *path, double ell, b
 	return st;
 }
 
-typedef struct { whisker_log log; whisker_tow_fit fit; double *U, *v, *res; size_t n; int raw; } tow_data;
+typedef struct {
+	whisker_log log;
+	whisker_tow_fit fit;
+	whisker_tow_run *runs;
+	double *U, *v, *res, noise;
+	size_t n;
+} tow_data;
 
 /* A tow log: one row per steady run (U, v, run), or a raw record with t,
  * split into steady runs first. */
-static whisker_status fit_tow_file(options *o, const char *path, tow_data *d, double *noise,
-                                   whisker_error *err)
+static whisker_status fit_tow_file(options *o, const char *path, tow_data *d, whisker_error *err)
 {
 	const whisker_log_col c[4] = {
 		{ .name = "U", .aliases = u_alias, .override = o->speed_col, .si_unit = "m/s", .required = 1 },
@@ -259,51 +259,34 @@ static whisker_status fit_tow_file(options *o, const char *path, tow_data *d, do
 		{ .name = "t", .aliases = t_alias, .override = o->time_col, .si_unit = "s", .required = !!o->time_col },
 	};
 	whisker_tow_opts to;
-	whisker_tow_run *runs = NULL;
 	long *ids = NULL;
 	whisker_status st = read_log(o, path, c, 4, 3, &d->log, err);
 	whisker_tow_defaults(&to);
 	to.weighted = o->weighted;
-	*noise = NAN;
+	d->noise = NAN;
 	if (st)
 		return st;
-	d->raw = d->log.column[3] >= 0;
 	d->U = d->log.col[0];
 	d->v = d->log.col[1];
 	d->n = d->log.n;
-	if (d->raw) {
-		st = whisker_log_locate(&d->log, whisker_tow_split(d->log.col[3], d->U, d->v, d->n, &o->split,
-		                        &runs, &d->n, noise, err), err);
-		d->U = malloc((d->n + 1) * sizeof *d->U);
-		d->v = malloc((d->n + 1) * sizeof *d->v);
-		if (!st && (!d->U || !d->v))
-			st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-		for (size_t i = 0; !st && i < d->n; i++) {
-			d->U[i] = runs[i].U;
-			d->v[i] = runs[i].v;
+	if (d->log.column[3] >= 0) {
+		st = whisker_fit_tow_raw(d->log.col[3], d->U, d->v, d->n, &o->split, &to, &d->fit, &d->runs,
+		                         &d->n, &d->res, &d->noise, err);
+		for (size_t i = 0; !st && i < d->n; i++) { /* the runs replace the samples */
+			d->U[i] = d->runs[i].U;
+			d->v[i] = d->runs[i].v;
 		}
-		free(runs);
-	} else {
-		st = text_ids(&d->log, 2, &ids, err);
-	}
-	if (!st && !(d->res = malloc((d->n + 1) * sizeof *d->res)))
-		st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-	if (!st) {
-		st = whisker_fit_tow(d->U, d->v, ids, d->n, &to, &d->fit, d->res, err);
-		if (st && d->raw && err->line > 0) /* a run, not a file row */
-			err->line = 0;
-		st = whisker_log_locate(&d->log, st, err);
+	} else if (!(st = text_ids(&d->log, 2, &ids, err))) {
+		st = (d->res = malloc((d->n + 1) * sizeof *d->res)) ? whisker_fit_tow(d->U, d->v, ids, d->n, &to, &d->fit, d->res, err)
+		     : whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 	}
 	free(ids);
-	return st;
+	return whisker_log_locate(&d->log, st, err);
 }
 
 static void tow_free(tow_data *d)
 {
-	if (d->raw) {
-		free(d->U);
-		free(d->v);
-	}
+	free(d->runs);
 	free(d->res);
 	whisker_log_free(&d->log);
 }
@@ -363,6 +346,15 @@ enum { SLOT_FILE = 1, SLOT_REC = 2, SLOT_SPEED = 3 };
 typedef struct { const char *file; } file_rec;
 static const whisker_column file_col = { "file", NULL, "the input file", WHISKER_COL_STRP, 0, 0, NULL };
 
+/* Up to two tables (t1 may be NULL), then open the output. */
+static whisker_status open_layout(options *o, cli_layout *L, const whisker_column *t1, size_t n1, int s1,
+                                  const whisker_column *t2, size_t n2, int s2, whisker_error *err)
+{
+	if ((t1 && cli_layout_add(L, t1, n1, s1)) || cli_layout_add(L, t2, n2, s2))
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	return cli_layout_open(&o->c, L, err);
+}
+
 static int run_fits(options *o, int tow)
 {
 	whisker_design d;
@@ -386,52 +378,34 @@ static int run_fits(options *o, int tow)
 			whisker_calibration_from_bench(&base, &bd.fit, d.geom.ell);
 	} else if (!st && tow && o->calf) {
 		whisker_calibration cf;
-		if (!(st = whisker_calibration_read(o->calf, &cf, &err))) {
-			const whisker_column *bc = whisker_calib_bench_columns(&n);
-			for (size_t j = 0; j + 1 < n; j++) { /* its bench part */
-				const whisker_column *k = &bc[j];
-				*(double *)((char *)&base + k->offset) = *(double *)((char *)&cf + k->offset);
-			}
-			if (!isfinite(base.C))
-				st = whisker_fail(&err, WHISKER_EDATA, o->calf, 0, "C", "no calibration constant C in the record");
-		}
+		if (!(st = whisker_calibration_read(o->calf, &cf, &err)) && !isfinite(cf.C))
+			st = whisker_fail(&err, WHISKER_EDATA, o->calf, 0, "C", "no calibration constant C in the record");
+		if (!st)
+			whisker_calibration_copy_bench(&base, &cf);
 	} else if (!st && tow && cli_given(&o->c, "calibration")) {
 		base.C = d.sens.C;
 		base.follicle_length = d.geom.ell;
 	}
-	whisker_log_free(&bd.log);
-	free(bd.ph);
+	bench_free(&bd);
 	cli_layout_init(&L);
 	const whisker_column *t = tow ? whisker_calib_columns(&n) : whisker_calib_bench_columns(&n);
-	if (!st && ((st = cli_layout_add(&L, &file_col, 1, SLOT_FILE)) || (st = cli_layout_add(&L, t, n, SLOT_REC))))
-		st = whisker_fail(&err, st, NULL, 0, NULL, "out of memory");
 	if (!st)
-		st = cli_layout_open(&o->c, &L, &err);
+		st = open_layout(o, &L, &file_col, 1, SLOT_FILE, t, n, SLOT_REC, &err);
 	for (int i = 0; i < nf && !st && !rc; i++) {
 		whisker_calibration cal = base;
 		bench_data b = { 0 };
 		tow_data td = { 0 };
 		whisker_cd_eff cd = { .a_pred = NAN };
-		double noise = NAN;
 		if (!tow) {
 			if (!(st = fit_bench_file(o, files[i], d.geom.ell, &b, &err)))
 				whisker_calibration_from_bench(&cal, &b.fit, d.geom.ell);
-		} else if (!(st = fit_tow_file(o, files[i], &td, &noise, &err))) {
+		} else if (!(st = fit_tow_file(o, files[i], &td, &err))) {
 			whisker_calibration_from_tow(&cal, &td.fit);
-			cal.noise = noise;
-			if (td.raw) {
-				cal.window = o->split.window;
-				cal.accel_max = o->split.accel_max;
-				cal.min_duration = o->split.min_duration;
-				cal.trim = o->split.trim;
-			}
+			if (td.runs)
+				whisker_calibration_from_split(&cal, &o->split, td.noise);
 			if (module && isfinite(cal.C) &&
-			    !(st = whisker_tow_cd_eff(&d, cal.a, cal.u_a, cal.C, cal.u_C, &cd, &err))) {
-				cal.cd_eff = cd.cd_eff;
-				cal.u_cd_eff = cd.u_cd_eff;
-				cal.cd_ratio = cd.ratio;
-				cal.a_pred = cd.a_pred;
-			}
+			    !(st = whisker_tow_cd_eff(&d, cal.a, cal.u_a, cal.C, cal.u_C, &cd, &err)))
+				whisker_calibration_from_cd(&cal, &cd);
 		}
 		const char *where = tow ? td.log.path : b.log.path;
 		if (!st)
@@ -444,8 +418,7 @@ static int run_fits(options *o, int tow)
 			cli_layout_write(&L, o->c.w, recs);
 			st = whisker_writer_endrow(o->c.w, &err);
 		}
-		whisker_log_free(&b.log);
-		free(b.ph);
+		bench_free(&b);
 		tow_free(&td);
 	}
 	if (!rc)
@@ -477,32 +450,23 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 		{ .name = "t", .aliases = t_alias, .override = o->time_col, .si_unit = "s", .required = !!o->time_col },
 		{ .name = "v", .aliases = v_alias, .override = o->volt_col, .si_unit = "V", .required = 1 },
 	};
-	whisker_log_opts lo;
-	whisker_log_defaults(&lo);
-	lo.skip_bad_rows = o->c.skip_bad;
-	lo.time = 0;
-	lo.time_check = WHISKER_LOG_TIME_INCREASING;
-	int lp = isfinite(o->lowpass), zero = lp && !o->causal && strcmp(path, "-");
+	int lp = isfinite(o->lowpass);
 	whisker_apply_row r = { .has_flag = isfinite(inv->U_min), .has_filter = lp };
 	whisker_lowpass F;
 	whisker_status st;
-	double fs = o->rate, x[2], t0 = NAN, t1 = NAN, v0 = NAN;
-	if (zero) { /* zero phase: the whole record (memory grows with it) */
+	double fs = o->rate, x[2];
+	if (lp && !o->causal && strcmp(path, "-")) {
+		/* zero phase on a file: the whole record (memory grows with it) */
 		whisker_log log;
+		double *y = NULL;
 		if ((st = read_log(o, path, c, 2, 0, &log, err)))
 			return st;
-		if (!isfinite(fs) && log.col[0] && log.n >= 2)
-			fs = (double)(log.n - 1) / (log.col[0][log.n - 1] - log.col[0][0]);
-		double *y = malloc((log.n + 1) * sizeof *y);
-		st = y ? whisker_lowpass_design(&F, o->order, o->lowpass, fs, err)
-		       : whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-		if (!st && !isfinite(o->rate) && log.col[0])
-			for (size_t i = 1; !st && i < log.n; i++)
-				if (fabs((log.col[0][i] - log.col[0][i - 1]) * fs - 1) > 0.01)
-					st = whisker_fail(err, WHISKER_EDATA, log.path, log.line[i], log.header[0],
-					                  "the low-pass needs a uniform sampling rate: step %g s, mean %g s (or give --sample-rate)",
-					                  log.col[0][i] - log.col[0][i - 1], 1 / fs);
-		if (!st)
+		if (!isfinite(fs))
+			st = log.col[0] ? whisker_log_locate(&log, whisker_sample_rate(log.col[0], log.n, 0, &fs, err), err)
+			     : whisker_fail(err, WHISKER_EDATA, log.path, log.header_line, NULL, "the low-pass needs a time column or --sample-rate");
+		if (!st && !(y = malloc((log.n + 1) * sizeof *y)))
+			st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		if (!st && !(st = whisker_lowpass_design(&F, o->order, o->lowpass, fs, err)))
 			st = whisker_lowpass_filtfilt(&F, log.col[1], y, log.n, err);
 		for (size_t i = 0; !st && i < log.n; i++) {
 			r.t = log.col[0] ? log.col[0][i] : NAN;
@@ -513,49 +477,32 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 		whisker_log_free(&log);
 		return st;
 	}
+	whisker_log_opts lo;
 	whisker_log_stream *s;
+	whisker_lowpass_stream S;
+	whisker_log_defaults(&lo);
+	lo.skip_bad_rows = o->c.skip_bad;
+	lo.time = 0;
+	lo.time_check = WHISKER_LOG_TIME_INCREASING;
 	if ((st = whisker_log_open(&s, path, c, 2, &lo, err)))
 		return st;
 	const whisker_log *li = whisker_log_info(s);
 	if (lp && li->column[0] < 0 && !isfinite(fs))
 		st = whisker_fail(err, WHISKER_EDATA, li->path, li->header_line, NULL,
 		                  "the low-pass needs a time column or --sample-rate");
-	if (!st && lp && isfinite(fs))
-		st = whisker_lowpass_design(&F, o->order, o->lowpass, fs, err);
-	for (long k = 0; !st; k++) {
-		int got;
-		if ((st = whisker_log_next(s, &got, x, err)) || !got)
-			break;
+	else if (lp)
+		st = whisker_lowpass_stream_init(&S, o->order, o->lowpass, fs, err);
+	for (int got; !st && !(st = whisker_log_next(s, &got, x, err)) && got;) {
+		double vf = NAN;
 		r.t = x[0];
 		r.v = x[1];
-		if (lp && !isfinite(o->rate)) {
-			/* causal: the rate from the first step, every step checked */
-			if (k == 0) {
-				t0 = x[0];
-				v0 = x[1];
-				continue;
-			}
-			if (k == 1) {
-				fs = 1 / (x[0] - t0);
-				if ((st = whisker_lowpass_design(&F, o->order, o->lowpass, fs, err)))
-					break;
-				whisker_apply_row r0 = r;
-				r0.t = t0;
-				r0.v = v0;
-				if ((st = emit(o, L, li->path, inv, &r0, whisker_lowpass_step(&F, v0), err)))
-					break;
-			} else if (fabs((x[0] - t1) * fs - 1) > 0.01) {
-				st = whisker_fail(err, WHISKER_EDATA, li->path, whisker_log_line(s), li->header[0],
-				                  "the low-pass needs a uniform sampling rate: step %g s, first %g s (or give --sample-rate)",
-				                  x[0] - t1, 1 / fs);
-				break;
-			}
-			t1 = x[0];
+		if (lp && (st = whisker_lowpass_feed(&S, x[0], x[1], &vf, err))) {
+			snprintf(err->file, sizeof err->file, "%s", li->path);
+			err->line = whisker_log_line(s);
+			break;
 		}
-		st = emit(o, L, li->path, inv, &r, lp ? whisker_lowpass_step(&F, x[1]) : NAN, err);
+		st = emit(o, L, li->path, inv, &r, vf, err);
 	}
-	if (!st && lp && !isfinite(o->rate) && isfinite(t0) && !isfinite(t1)) /* one sample */
-		st = emit(o, L, li->path, inv, &r, r.v, err);
 	o->c.skipped += (long)li->skipped;
 	whisker_log_close(s);
 	return st;
@@ -588,13 +535,9 @@ static int run_apply(options *o)
 		whisker_speed_limits(cal.a, cal.v0, NAN, NAN, NAN, NAN, d.sens.dv, &umin, NULL);
 	if (!st)
 		st = whisker_calibration_inverse(&cal, o->noise, umin, &inv, &err);
-	if (!st && nf > 1 && cli_layout_add(&L, &file_col, 1, SLOT_FILE))
-		st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 	const whisker_column *t = whisker_apply_columns(&n);
-	if (!st && cli_layout_add(&L, t, n, SLOT_REC))
-		st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 	if (!st)
-		st = cli_layout_open(&o->c, &L, &err);
+		st = open_layout(o, &L, nf > 1 ? &file_col : NULL, 1, SLOT_FILE, t, n, SLOT_REC, &err);
 	for (int i = 0; i < nf && !st; i++)
 		st = apply_file(o, &L, files[i], &inv, &err);
 	int rc = cli_finish(&o->c, st, &err);
@@ -636,20 +579,14 @@ static int run_report(options *o)
 	if (!st)
 		st = whisker_calib_report(&cal, &ro, &r, &err);
 	/* the speeds: --at, else the ends of the tow range */
-	double sp[64] = { cal.speed_lo, cal.speed_hi };
-	int ns = o->nat ? o->nat : (isfinite(sp[0]) && isfinite(sp[1])) ? 2 : 1;
-	if (o->nat)
-		memcpy(sp, o->at, sizeof o->at);
-	else if (ns == 1)
-		sp[0] = 1;
-	const whisker_column *t = whisker_report_speed_columns(&n);
-	if (!st && cli_layout_add(&L, t, n, SLOT_SPEED))
-		st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-	t = whisker_report_columns(&n);
-	if (!st && cli_layout_add(&L, t, n, SLOT_REC))
-		st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	double dflt[2] = { cal.speed_lo, cal.speed_hi }, one = 1, *sp = o->nat ? o->at : dflt;
+	int ns = o->nat ? o->nat : isfinite(dflt[0]) && isfinite(dflt[1]) ? 2 : 1;
+	if (ns == 1 && !o->nat)
+		sp = &one;
+	size_t m;
+	const whisker_column *t = whisker_report_speed_columns(&n), *t2 = whisker_report_columns(&m);
 	if (!st)
-		st = cli_layout_open(&o->c, &L, &err);
+		st = open_layout(o, &L, t, n, SLOT_SPEED, t2, m, SLOT_REC, &err);
 	for (int i = 0; i < ns && !st; i++) {
 		whisker_report_speed rs;
 		whisker_calib_report_at(&r, sp[i], &rs);

@@ -243,6 +243,17 @@ static size_t dense_ids(const long *ids, size_t n, long *out)
 	return k;
 }
 
+whisker_status whisker_phase_cell(const char *f, double *v, whisker_error *err)
+{
+	if (!strcasecmp(f, "load") || !strcasecmp(f, "loading"))
+		*v = WHISKER_PHASE_LOAD;
+	else if (!strcasecmp(f, "unload") || !strcasecmp(f, "unloading"))
+		*v = WHISKER_PHASE_UNLOAD;
+	else
+		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "expected load or unload: \"%s\"", f);
+	return WHISKER_OK;
+}
+
 typedef struct { const char *s; size_t i; } strpair;
 
 static int strpair_cmp(const void *pa, const void *pb)
@@ -975,6 +986,55 @@ done:
 	return st;
 }
 
+whisker_status whisker_fit_tow_raw(const double *t, const double *U,
+                                   const double *v, size_t n,
+                                   const whisker_split_opts *so,
+                                   const whisker_tow_opts *to,
+                                   whisker_tow_fit *r, whisker_tow_run **runs,
+                                   size_t *nruns, double **resid,
+                                   double *noise, whisker_error *err)
+{
+	whisker_tow_run *rr;
+	size_t m;
+	double *ru = NULL, *rv = NULL, *res = NULL;
+	whisker_status st = whisker_tow_split(t, U, v, n, so, &rr, &m, noise, err);
+
+	*nruns = 0;
+	if (runs)
+		*runs = NULL;
+	if (resid)
+		*resid = NULL;
+	if (st)
+		return st;
+	ru = malloc(m * sizeof *ru);
+	rv = malloc(m * sizeof *rv);
+	res = malloc(m * sizeof *res);
+	if (!ru || !rv || !res) {
+		st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	} else {
+		for (size_t i = 0; i < m; i++) {
+			ru[i] = rr[i].U;
+			rv[i] = rr[i].v;
+		}
+		st = whisker_fit_tow(ru, rv, NULL, m, to, r, res, err);
+		if (st && err)
+			err->line = 0; /* a run, not a sample */
+	}
+	free(ru);
+	free(rv);
+	if (!st && resid)
+		*resid = res;
+	else
+		free(res);
+	if (!st && runs)
+		*runs = rr;
+	else
+		free(rr);
+	if (!st)
+		*nruns = m;
+	return st;
+}
+
 /* ------------------------------------------------------------------ */
 /* Inverse                                                              */
 /* ------------------------------------------------------------------ */
@@ -1055,6 +1115,23 @@ whisker_status whisker_lowpass_design(whisker_lowpass *lp, int order,
 	return WHISKER_OK;
 }
 
+whisker_status whisker_sample_rate(const double *t, size_t n, double tol,
+                                   double *fs, whisker_error *err)
+{
+	if (tol <= 0)
+		tol = 0.01;
+	if (n < 2 || !(t[n - 1] > t[0]))
+		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
+		                    "a sampling rate needs at least 2 samples in increasing time");
+	*fs = (double)(n - 1) / (t[n - 1] - t[0]);
+	for (size_t i = 1; i < n; i++)
+		if (fabs((t[i] - t[i - 1]) * *fs - 1) > tol)
+			return whisker_fail(err, WHISKER_EDATA, NULL, (long)(i + 1), NULL,
+			                    "the low-pass needs uniform sampling: step %g s against %g s on average (or give --sample-rate)",
+			                    t[i] - t[i - 1], 1 / *fs);
+	return WHISKER_OK;
+}
+
 void whisker_lowpass_reset(whisker_lowpass *lp)
 {
 	memset(lp->z, 0, sizeof lp->z);
@@ -1084,6 +1161,49 @@ double whisker_lowpass_step(whisker_lowpass *lp, double x)
 		x = y;
 	}
 	return x;
+}
+
+whisker_status whisker_lowpass_stream_init(whisker_lowpass_stream *s, int order,
+                                           double fc, double fs,
+                                           whisker_error *err)
+{
+	memset(s, 0, sizeof *s);
+	s->order = order;
+	s->fc = fc;
+	s->fixed = fs > 0;
+	s->fs = s->fixed ? fs : NAN;
+	/* without a rate, check what can be checked now (1e300: any fc) */
+	return whisker_lowpass_design(&s->lp, order, fc, s->fixed ? fs : 1e300, err);
+}
+
+whisker_status whisker_lowpass_feed(whisker_lowpass_stream *s, double t,
+                                    double x, double *y, whisker_error *err)
+{
+	whisker_status st;
+
+	if (s->n == 0) {
+		whisker_lowpass_reset(&s->lp);
+		*y = s->fixed ? whisker_lowpass_step(&s->lp, x) : x;
+	} else if (s->n == 1 && !s->fixed) {
+		if (!(t > s->tp))
+			return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
+			                    "the low-pass needs increasing times or a sampling rate");
+		s->fs = 1 / (t - s->tp);
+		if ((st = whisker_lowpass_design(&s->lp, s->order, s->fc, s->fs, err)))
+			return st;
+		whisker_lowpass_step(&s->lp, s->xp); /* steady state at the first sample */
+		*y = whisker_lowpass_step(&s->lp, x);
+	} else {
+		if (!s->fixed && !(fabs((t - s->tp) * s->fs - 1) <= 0.01))
+			return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
+			                    "the low-pass needs uniform sampling: step %g s against %g s at first (or give --sample-rate)",
+			                    t - s->tp, 1 / s->fs);
+		*y = whisker_lowpass_step(&s->lp, x);
+	}
+	s->tp = t;
+	s->xp = x;
+	s->n++;
+	return WHISKER_OK;
 }
 
 whisker_status whisker_lowpass_filtfilt(const whisker_lowpass *lp_in,
@@ -1249,6 +1369,33 @@ void whisker_calibration_from_bench(whisker_calibration *c,
 	c->n_bench = (double)b->n;
 	c->sweeps = (double)b->nsweeps;
 	merge_warnings(&c->warn, &b->warn);
+}
+
+void whisker_calibration_copy_bench(whisker_calibration *dst,
+                                    const whisker_calibration *src)
+{
+	size_t n = sizeof bench_cols / sizeof bench_cols[0] - 1;
+	for (size_t j = 0; j < n; j++)
+		*(double *)((char *)dst + bench_cols[j].offset) =
+			*(const double *)((const char *)src + bench_cols[j].offset);
+}
+
+void whisker_calibration_from_split(whisker_calibration *c,
+                                    const whisker_split_opts *o, double noise)
+{
+	c->window = o->window;
+	c->accel_max = o->accel_max;
+	c->min_duration = o->min_duration;
+	c->trim = o->trim;
+	c->noise = noise;
+}
+
+void whisker_calibration_from_cd(whisker_calibration *c, const whisker_cd_eff *cd)
+{
+	c->cd_eff = cd->cd_eff;
+	c->u_cd_eff = cd->u_cd_eff;
+	c->cd_ratio = cd->ratio;
+	c->a_pred = cd->a_pred;
 }
 
 void whisker_calibration_from_tow(whisker_calibration *c,
