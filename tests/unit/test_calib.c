@@ -303,6 +303,19 @@ static void test_split(void)
 		   "tow fit of the split runs: a = %.6g +- %.2g contains %.6g", f.a, f.u_a, p.a);
 	}
 	free(runs);
+	/* the same through whisker_fit_tow_raw: runs, residuals, noise */
+	{
+		whisker_tow_fit f;
+		whisker_tow_opts to;
+		double *res, nz;
+		whisker_tow_defaults(&to);
+		ok(whisker_fit_tow_raw(t, U, v, n, &o, &to, &f, &runs, &nr, &res, &nz, &e) == WHISKER_OK && nr == 11,
+		   "raw record fitted in one call");
+		is_rel(res[3], runs[3].v - f.v0 - f.a * runs[3].U * fabs(runs[3].U), 1e-12, "run residual");
+		is_rel(nz, noise, 1e-15, "its noise");
+		free(runs);
+		free(res);
+	}
 	/* no steady run; time not increasing */
 	{
 		double tt[50], uu[50], vv[50];
@@ -476,6 +489,28 @@ static void test_lowpass(void)
 			w = fmax(w, fabs(whisker_lowpass_step(&lp, 0.7) - 0.7));
 		ok(w < 1e-12, "causal filter starts in steady state (no start-up step)");
 	}
+	/* a timed stream: the rate of the first step, the first sample as is,
+	 * then exactly the causal filter; a changed step refused */
+	{
+		whisker_lowpass_stream S;
+		double y, want, worst = 0;
+		whisker_lowpass_design(&lp, 3, 10, 200, &e);
+		whisker_lowpass_reset(&lp);
+		ok(whisker_lowpass_stream_init(&S, 3, 10, NAN, &e) == WHISKER_OK, "stream low-pass without a rate");
+		for (int i = 0; i < 500; i++) {
+			double x = sin(0.05 * i) + 0.3;
+			whisker_lowpass_feed(&S, 1.5 + i / 200.0, x, &y, &e);
+			want = whisker_lowpass_step(&lp, x);
+			worst = fmax(worst, fabs(y - want));
+		}
+		ok(worst < 1e-12 && fabs(S.fs - 200) < 1e-9, "timed stream = causal filter at the first step's rate (%.2g)", worst);
+		ok(whisker_lowpass_feed(&S, 1.5 + 500 / 200.0 + 0.02, 0, &y, &e) == WHISKER_EDATA, "a step off by 400 %% refused: %s", e.msg);
+		double tt[201], fs;
+		for (int i = 0; i < 201; i++)
+			tt[i] = 0.01 * i + (i >= 150 ? 0.01 : 0);
+		ok(whisker_sample_rate(tt, 150, 0, &fs, &e) == WHISKER_OK && fabs(fs - 100) < 1e-9, "uniform record: 100 Hz");
+		ok(whisker_sample_rate(tt, 201, 0, &fs, &e) == WHISKER_EDATA && e.line == 151, "a missing sample named by its index");
+	}
 	ok(whisker_lowpass_design(&lp, 0, 10, 100, &e) == WHISKER_EUSAGE &&
 	   whisker_lowpass_design(&lp, 2, 50, 100, &e) == WHISKER_EUSAGE &&
 	   whisker_lowpass_design(&lp, 2, 10, 0, &e) == WHISKER_EUSAGE, "bad order, cut-off at Nyquist, zero rate refused");
@@ -579,6 +614,19 @@ static void test_report(void)
 	}
 }
 
+static void test_labels(void)
+{
+	const char *lab[6] = { "r2", "r1", "r2", "x", "r1", "" };
+	long id[6];
+	double ph;
+	whisker_error e;
+	ok(whisker_calib_text_ids(lab, 6, id) == 4 && id[0] == 0 && id[1] == 1 && id[2] == 0 && id[3] == 2 &&
+	   id[4] == 1 && id[5] == 3, "labels to ids in order of first appearance");
+	ok(whisker_phase_cell("Unloading", &ph, &e) == WHISKER_OK && ph == WHISKER_PHASE_UNLOAD &&
+	   whisker_phase_cell("LOAD", &ph, &e) == WHISKER_OK && ph == WHISKER_PHASE_LOAD &&
+	   whisker_phase_cell("up", &ph, &e) == WHISKER_EDATA, "phase cells");
+}
+
 static void test_record(void)
 {
 	whisker_calibration c, back;
@@ -655,6 +703,7 @@ int main(void)
 	test_inverse();
 	test_lowpass();
 	test_report();
+	test_labels();
 	test_record();
 	whisker_units_free();
 	return tap_done();
