@@ -109,19 +109,21 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 
 static void help_tail(FILE *f)
 {
-	size_t n;
+	size_t n, nb;
+	const whisker_column *t = whisker_calib_bench_columns(&nb);
 	fprintf(f, "Output columns of bench (after file):\n");
-	cli_help_columns(f, whisker_calib_bench_columns(&n), n);
+	cli_help_columns(f, t, nb);
 	fprintf(f, "Output columns of tow, the calibration record (after file; bench's, then):\n");
-	size_t nb;
-	whisker_calib_bench_columns(&nb);
-	const whisker_column *t = whisker_calib_columns(&n);
+	t = whisker_calib_columns(&n);
 	cli_help_columns(f, t + nb - 1, n - nb);
 	fprintf(f, "Output columns of apply (after file, with several FILEs):\n");
-	cli_help_columns(f, whisker_apply_columns(&n), n);
+	t = whisker_apply_columns(&n);
+	cli_help_columns(f, t, n);
 	fprintf(f, "Output columns of report (one row per speed):\n");
-	cli_help_columns(f, whisker_report_speed_columns(&n), n);
-	cli_help_columns(f, whisker_report_columns(&n), n);
+	t = whisker_report_speed_columns(&n);
+	cli_help_columns(f, t, n);
+	t = whisker_report_columns(&n);
+	cli_help_columns(f, t, n);
 }
 
 static const char *const subcommands[] = { "bench", "tow", "apply", "report", NULL };
