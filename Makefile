@@ -110,7 +110,7 @@ deps-bench:
 demo: all
 	@sh examples/demo.sh $(B)/bin
 
-bench: all $(BENCHES) deps-bench
+bench: all $(BENCHES) $(B)/bin/whisker-gen deps-bench
 	@sh bench/run.sh $(B)
 
 # libFuzzer over the CSV reader and the number and unit parsers (clang):

@@ -81,3 +81,25 @@ for args in "--preset EF10" "--preset EF10 --modulus 3psi --length 6.7in"; do
 	e=$(date +%s.%N)
 	awk -v s="$s" -v e="$e" -v a="$args" 'BEGIN { printf "%-48s %.2f ms\n", a, (e - s) * 1000 / 200 }'
 done
+
+echo
+echo "== whisker-calib apply: a voltage stream to theta, U, u_U (output to /dev/null)"
+if [ -x "$BIN/whisker-gen" ]; then
+	"$BIN/whisker-calib" tow --preset EF10 --bench data/bench-ef10.csv data/tow-ef10.csv -o "$tmp/cal.csv"
+	printf "%-10s %8s %12s %14s\n" rows seconds "M rows/s" "peak RSS MB"
+	for n in 100000 1000000 10000000; do
+		"$BIN/whisker-gen" stream n=$n fs=1000 noise=2e-5 >"$out/s.csv"
+		runs=3; [ $n -ge 10000000 ] && runs=1
+		best=
+		for i in $(seq $runs); do
+			s=$(date +%s.%N); "$BIN/whisker-calib" apply "$tmp/cal.csv" "$out/s.csv" >/dev/null; e=$(date +%s.%N)
+			best=$(awk -v s="$s" -v e="$e" -v b="$best" 'BEGIN { t = e - s; if (b != "" && b < t) t = b; printf "%.4f", t }')
+		done
+		m=$(rss "$BIN/whisker-calib" apply "$tmp/cal.csv" "$out/s.csv")
+		awk -v n="$n" -v t="$best" -v m="$m" 'BEGIN { printf "%-10d %8.3f %12.3f %14s\n", n, t, n / t / 1e6, m }'
+	done
+	s=$(date +%s.%N); "$BIN/whisker-calib" apply --lowpass 50 --causal "$tmp/cal.csv" "$out/s.csv" >/dev/null; e=$(date +%s.%N)
+	m=$(rss "$BIN/whisker-calib" apply --lowpass 50 --causal "$tmp/cal.csv" "$out/s.csv")
+	awk -v s="$s" -v e="$e" -v m="$m" 'BEGIN { printf "1e7 rows, causal 2nd-order low-pass: %.3f s, %.3f M rows/s, peak RSS %s MB\n", e - s, 1e7 / (e - s) / 1e6, m }'
+	rm -f "$out/s.csv"
+fi

@@ -29,3 +29,12 @@ echo "== whisker-fit: characterise the EF10 module from its shipped (synthetic) 
 "$BIN/whisker-fit" impulse --preset EF10 --medium water --precision 4 data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-6,9,10,15,27,28
 "$BIN/whisker-fit" module --preset EF10 --medium water --precision 4 \
 	--scale data/scale-ef10.csv --impulse data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-4,11-14,17-19,23
+echo
+echo "== whisker-calib: calibrate the EF10 module (synthetic bench and tow logs) and convert a voltage record to flow speed"
+cal=$(mktemp); trap 'rm -f "$cal"' EXIT
+"$BIN/whisker-calib" bench --preset EF10 --precision 4 --columns C,u_C,v0_bench,linearity,hysteresis data/bench-ef10.csv
+"$BIN/whisker-calib" tow --preset EF10 --bench data/bench-ef10.csv data/tow-ef10.csv -o "$cal"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) k[$i] = i } NR == 2 { printf "a = %.4g +- %.2g V s2/m2, v0 = %.5g V, cd_eff = %.4g +- %.2g\n", $k["a"], $k["u_a"], $k["v0"], $k["cd_eff"], $k["u_cd_eff"] }' "$cal"
+"$BIN/whisker-calib" apply --lowpass 5 --precision 4 --columns t,v,U,u_U "$cal" data/stream-ef10.csv | awk 'NR == 1 || NR % 125 == 2'
+"$BIN/whisker-calib" report --noise-file data/still-ef10.csv --at 0.2,1 --precision 4 \
+	--columns speed,sensitivity,resolution_speed,u_U,umin,umax,range "$cal"
