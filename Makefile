@@ -133,6 +133,8 @@ figures: all
 	$(B)/bin/whisker-fit impulse --preset EF10 --medium water --plot $(B)/figures/impulse-ef10.svg -o /dev/null data/impulse-ef10.csv
 	$(B)/bin/whisker-fit module --preset EF10 --medium water --scale data/scale-ef10.csv \
 		--impulse data/impulse-ef10.csv --plot $(B)/figures/module-ef10.png -o /dev/null
+	$(B)/bin/whisker-calib bench --preset EF10 --plot $(B)/figures/bench-ef10.svg -o /dev/null data/bench-ef10.csv
+	$(B)/bin/whisker-calib tow --preset EF10 --bench data/bench-ef10.csv --plot $(B)/figures/tow-ef10.svg -o /dev/null data/tow-ef10.csv
 	@echo "figures in $(B)/figures/"
 
 install: all
