@@ -8,6 +8,7 @@
 
 #include <complex.h>
 #include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1499,88 +1500,115 @@ static whisker_status read_json(const char *s, const char *path, long line,
 	                    "not a flat JSON object of a calibration");
 }
 
+/* The first row of a CSV record at path (messages name shown). */
+static whisker_status read_csv_record(const char *path, const char *shown,
+                                      whisker_calibration *c, whisker_error *err)
+{
+	whisker_csv *csv;
+	int got;
+	whisker_status st = whisker_csv_open(&csv, path, err);
+	if (st != WHISKER_OK)
+		return st;
+	size_t nc = whisker_csv_ncols(csv);
+	long *map = malloc((nc ? nc : 1) * sizeof *map);
+	if (!map) {
+		whisker_csv_close(csv);
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	}
+	for (size_t j = 0; j < nc; j++) {
+		map[j] = whisker_calib_column_lookup(whisker_csv_colname(csv, j));
+		if (map[j] >= 0 && (st = whisker_csv_set_unit(csv, j, calib_cols[map[j]].unit, err)))
+			goto out;
+	}
+	st = whisker_csv_next(csv, &got, err);
+	if (st == WHISKER_OK && !got)
+		st = whisker_fail(err, WHISKER_EDATA, shown, 0, NULL,
+		                  "calibration file has a header but no row");
+	for (size_t j = 0; st == WHISKER_OK && j < nc; j++)
+		if (map[j] >= 0 && whisker_csv_field_len(csv, j) > 0)
+			st = whisker_csv_number(csv, j, calib_field(c, (size_t)map[j]), err);
+out:
+	free(map);
+	whisker_csv_close(csv);
+	return st;
+}
+
 whisker_status whisker_calibration_read(const char *path,
                                         whisker_calibration *c,
                                         whisker_error *err)
 {
-	const char *shown = (!path || !strcmp(path, "-")) ? "<stdin>" : path;
-	int found = 0;
-	whisker_status st;
+	int in = !path || !strcmp(path, "-"), found = 0, json = 0;
+	const char *shown = in ? "<stdin>" : path;
+	char *text = NULL, tmpname[64];
+	size_t len = 0, cap = 0;
+	long line = 1;
+	whisker_status st = WHISKER_OK;
+	FILE *f = in ? stdin : fopen(path, "rb"), *tmp = NULL;
 
 	whisker_calibration_init(c);
-	/* JSON or CSV: the first byte that is not space or a comment line */
+	if (!f)
+		return whisker_fail(err, WHISKER_ENOINPUT, NULL, 0, NULL, "cannot open %s: %s", path, strerror(errno));
+	/* a record is small: read it whole, then JSON or CSV by its first
+	 * byte that is not space or part of a comment line */
+	for (;;) {
+		if (len + 4096 > cap) {
+			char *nb = cap < (64u << 20) ? realloc(text, cap ? 2 * cap : 8192) : NULL;
+			if (!nb) {
+				st = whisker_fail(err, cap ? WHISKER_EDATA : WHISKER_ENOMEM, shown, 0, NULL,
+				                  cap ? "too large for a calibration record" : "out of memory");
+				goto done;
+			}
+			text = nb;
+			cap = cap ? 2 * cap : 8192;
+		}
+		size_t r = fread(text + len, 1, cap - len - 1, f);
+		len += r;
+		if (r == 0)
+			break;
+	}
+	if (ferror(f)) {
+		st = whisker_fail(err, WHISKER_EIO, shown, 0, NULL, "read error");
+		goto done;
+	}
+	text[len] = '\0';
 	{
-		FILE *f = (!path || !strcmp(path, "-")) ? NULL : fopen(path, "r");
-		if (f) {
-			char *buf = NULL;
-			size_t cap = 0;
-			ssize_t len;
-			long line = 0;
-			int json = 0;
-			while ((len = getline(&buf, &cap, f)) >= 0) {
-				line++;
-				const char *s = buf;
-				if (line == 1 && !strncmp(s, "\xef\xbb\xbf", 3))
-					s += 3;
-				while (isspace((unsigned char)*s))
-					s++;
-				if (!*s || *s == '#')
-					continue;
-				json = *s == '{';
-				if (json)
-					st = read_json(s, path, line, c, &found, err);
+		const char *p = text;
+		if (!strncmp(p, "\xef\xbb\xbf", 3))
+			p += 3;
+		for (;;) {
+			while (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')
+				line += *p++ == '\n';
+			if (*p != '#')
 				break;
-			}
-			free(buf);
-			fclose(f);
-			if (json) {
-				if (st != WHISKER_OK)
-					return st;
-				goto check;
-			}
+			while (*p && *p != '\n')
+				p++;
 		}
+		if ((json = *p == '{'))
+			st = read_json(p, shown, line, c, &found, err);
 	}
-	{
-		whisker_csv *csv;
-		int got;
-		st = whisker_csv_open(&csv, path, err);
-		if (st != WHISKER_OK)
-			return st;
-		size_t nc = whisker_csv_ncols(csv);
-		long *map = malloc((nc ? nc : 1) * sizeof *map);
-		if (!map) {
-			whisker_csv_close(csv);
-			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	if (!json && !in) {
+		st = read_csv_record(path, shown, c, err);
+	} else if (!json) {
+		/* standard input, already read: the CSV reader takes a path */
+		if (!(tmp = tmpfile()) || fwrite(text, 1, len, tmp) != len || fflush(tmp)) {
+			st = whisker_fail(err, WHISKER_EIO, shown, 0, NULL, "cannot buffer the record");
+			goto done;
 		}
-		for (size_t j = 0; j < nc; j++) {
-			map[j] = whisker_calib_column_lookup(whisker_csv_colname(csv, j));
-			if (map[j] >= 0 && (st = whisker_csv_set_unit(csv, j, calib_cols[map[j]].unit, err)))
-				goto csv_out;
-		}
-		st = whisker_csv_next(csv, &got, err);
-		if (st == WHISKER_OK && !got)
-			st = whisker_fail(err, WHISKER_EDATA, shown, 0, NULL,
-			                  "calibration file has a header but no row");
-		for (size_t j = 0; st == WHISKER_OK && j < nc; j++) {
-			if (map[j] < 0)
-				continue;
-			found++;
-			if (whisker_csv_field_len(csv, j) == 0)
-				continue;
-			st = whisker_csv_number(csv, j, calib_field(c, (size_t)map[j]), err);
-		}
-csv_out:
-		free(map);
-		whisker_csv_close(csv);
-		if (st != WHISKER_OK)
-			return st;
+		snprintf(tmpname, sizeof tmpname, "/dev/fd/%d", fileno(tmp));
+		st = read_csv_record(tmpname, shown, c, err);
+		if (st && err && !strcmp(err->file, tmpname))
+			snprintf(err->file, sizeof err->file, "%s", shown);
 	}
-check:
-	if (!isfinite(c->a) && !isfinite(c->C))
-		return whisker_fail(err, WHISKER_EDATA, shown, 0, NULL,
-		                    "not a calibration: no value in column \"a\" or \"C\" (make one with whisker-calib tow -o or bench -o)");
-	(void)found;
-	return WHISKER_OK;
+	if (!st && !isfinite(c->a) && !isfinite(c->C))
+		st = whisker_fail(err, WHISKER_EDATA, shown, 0, NULL,
+		                  "not a calibration: no value in column \"a\" or \"C\" (make one with whisker-calib tow -o or bench -o)");
+done:
+	free(text);
+	if (tmp)
+		fclose(tmp);
+	if (f && !in)
+		fclose(f);
+	return st;
 }
 
 whisker_status whisker_calibration_inverse(const whisker_calibration *c,

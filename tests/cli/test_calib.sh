@@ -146,6 +146,11 @@ printf 't,v\n0,0.05\n0.01,0.051\n0.03,0.052\n0.04,0.05\n' >gap.csv
 expect_fail 65 "uniform sampling" "apply: low-pass on a non-uniform record" -- "$C" apply --lowpass 5 cal.csv gap.csv
 expect_fail 64 "half the sampling rate" "apply: cut-off above Nyquist" -- "$C" apply --lowpass 80 --sample-rate 100 cal.csv exact.csv
 expect_fail 65 "not a number" "apply: a bad voltage cell" -- sh -c "printf 't,v\n0,0.05\n0.01,x\n' | '$C' apply cal.csv -"
+"$C" apply - exact.csv <cal.json | cmp -s - ap.csv; ok $? "a JSON record on standard input"
+"$C" apply - exact.csv <cal.csv | cmp -s - ap.csv; ok $? "a CSV record on standard input"
+printf '# a comment\nC,a\n1,x\n' >badcal.csv
+expect_fail 65 'badcal.csv:3: column "a": not a number' "a bad cell in a record is named" -- "$C" apply badcal.csv exact.csv
+expect_fail 65 '<stdin>:3: column "a": not a number' "... also on standard input" -- sh -c "'$C' apply - exact.csv <badcal.csv"
 expect_fail 64 "resolution" "report: no resolution and no noise" -- "$C" report cal.csv
 expect_fail 64 "--plot draws bench and tow" "--plot with apply" -- "$C" apply --plot x.png cal.csv exact.csv
 done_testing
