@@ -43,6 +43,11 @@ typedef struct whisker_error {
 	long line;
 	char column[128];
 	char msg[768];
+	/* 1: the message is about a parameter, and column holds its name in
+	 * option spelling ("boundary-constant", "u-modulus", "target-fr"),
+	 * not a file's column; the caller adds "--" or the batch column.
+	 * Set by whisker_fail_param. */
+	int param;
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
@@ -59,7 +64,18 @@ whisker_status whisker_fail(whisker_error *err, whisker_status st,
 	__attribute__((format(printf, 6, 7)))
 #endif
 	;
-/* "file:line: column "c": message" (only the parts that are set). */
+/* The same about parameter name (option spelling): err->column = name,
+ * err->param = 1, no file or line.  The message says what is wrong with
+ * the value, without the name: "must be positive, got -1". */
+whisker_status whisker_fail_param(whisker_error *err, whisker_status st,
+                                  const char *name, const char *fmt, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 4, 5)))
+#endif
+	;
+/* "file:line: column "c": message" (only the parts that are set).  For a
+ * parameter message (err->param): "name: message" without a file, and
+ * column "name" with the batch spelling (- as _) with one. */
 void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* ------------------------------------------------------------------ */
@@ -263,14 +279,26 @@ typedef struct whisker_design {
 	unsigned char src[64]; /* source of each vocabulary entry (by id)  */
 } whisker_design;
 
+/* Domain of a vocabulary parameter, checked by whisker_param_check. */
+typedef enum {
+	WHISKER_DOM_FINITE = 0, /* any finite value (speed: a sign is a direction) */
+	WHISKER_DOM_POSITIVE,   /* > 0                                          */
+	WHISKER_DOM_NONNEG,     /* >= 0                                         */
+	WHISKER_DOM_FRACTION    /* strictly between 0 and 1                     */
+} whisker_domain;
+
 /* Parameter vocabulary: one table drives options, batch columns, JSON keys,
- * --help and the man page (SPEC.md "One vocabulary"). */
+ * --help and the man page (SPEC.md "One vocabulary").  Ids are the
+ * WHISKER_P_* constants. */
 typedef struct {
 	const char *name;    /* option name: "membrane-thickness"          */
 	const char *column;  /* batch column / JSON key: "membrane_thickness" */
-	const char *si_unit; /* "m", "Pa", "1" (dimensionless) ...          */
+	const char *si_unit; /* "m", "Pa", "1" (dimensionless, no angle) ... */
 	const char *help;    /* one line                                    */
 	size_t offset;       /* offset of the double in whisker_design      */
+	whisker_domain domain;
+	int optional;        /* NAN means "not given" (e.g. tip-diameter)   */
+	int at_most;         /* id of a parameter it must not exceed, or -1 */
 } whisker_param_info;
 
 size_t whisker_param_count(void);
@@ -813,6 +841,76 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   const whisker_rd_fit *rd, double J_geom,
                                   double u_J_geom, double b2ell2,
                                   whisker_module_fit *m, whisker_error *err);
+
+
+/* ------------------------------------------------------------------ */
+/* Parameter ids and domains; the membrane formulas of eq 5            */
+/* ------------------------------------------------------------------ */
+
+/* Vocabulary ids, in the order of the table: whisker_param_get(id),
+ * whisker_param_set(dsg, id, ...) and dsg->src[id] take them. */
+enum {
+	WHISKER_P_LENGTH = 0,
+	WHISKER_P_FOLLICLE_LENGTH,
+	WHISKER_P_MEMBRANE_DIAMETER,
+	WHISKER_P_MEMBRANE_THICKNESS,
+	WHISKER_P_WHISKER_DIAMETER,
+	WHISKER_P_TIP_DIAMETER,
+	WHISKER_P_WETTED_LENGTH,
+	WHISKER_P_WHISKER_DENSITY,
+	WHISKER_P_WHISKER_MODULUS,
+	WHISKER_P_FLUID_DENSITY,
+	WHISKER_P_KINEMATIC_VISCOSITY,
+	WHISKER_P_ADDED_MASS,
+	WHISKER_P_DRAG_COEFFICIENT,
+	WHISKER_P_STROUHAL,
+	WHISKER_P_MODULUS,
+	WHISKER_P_VISCOSITY,
+	WHISKER_P_BOUNDARY_CONSTANT,
+	WHISKER_P_K1,
+	WHISKER_P_B1,
+	WHISKER_P_SENSOR_STIFFNESS,
+	WHISKER_P_SENSOR_DAMPING,
+	WHISKER_P_CALIBRATION,
+	WHISKER_P_MAX_ANGLE,
+	WHISKER_P_RESOLUTION,
+	WHISKER_P_SATURATION_VOLTAGE,
+	WHISKER_P_INERTIA,
+	WHISKER_P_INERTIA_EXTRA,
+	WHISKER_P_SHAFT_COEFFICIENT,
+	WHISKER_P_SPEED,
+	WHISKER_P_SPEED_MIN,
+	WHISKER_P_SPEED_MAX,
+	WHISKER_P_FREQUENCY,
+	WHISKER_P_FORCE_AMPLITUDE,
+	WHISKER_P_SETTLING_FRACTION,
+	WHISKER_NPARAM
+};
+
+/* value in the domain of parameter id?  WHISKER_OK, or WHISKER_EUSAGE with
+ * a parameter message (whisker_fail_param: err->column = the name), e.g.
+ * "must be positive, got -1".  NAN passes for an optional parameter
+ * (meaning "not given"); infinities never pass.  The limits between
+ * parameters (at_most) are checked by whisker_design_check. */
+whisker_status whisker_param_check(size_t id, double value, whisker_error *err);
+/* Every parameter of dsg in its domain, then the limits between them:
+ * wetted-length <= length, speed-min <= speed-max (1e-9 relative slack).
+ * whisker_lumped and whisker_predict call it, so a design out of its
+ * domain is refused by the library itself. */
+whisker_status whisker_design_check(const whisker_design *dsg,
+                                    whisker_error *err);
+
+/* Second moment of area of a circular section of diameter d, pi d^4/64:
+ * the membrane's I of eq 5 and the shaft's I_w of eq 7. */
+double whisker_disc_moment(double d);
+/* eq 5: k1 = n E1 I/h (material E1), or b1 = n mu1 I/h (material mu1). */
+double whisker_eq5(double n, double material, double D, double h);
+/* eq 5 solved for the material: E1 = k1 h/(n I) (or mu1 = b1 h/(n I)). */
+double whisker_eq5_material(double value, double n, double D, double h);
+/* eq 5 solved for the thickness: h = n E1 I/k1 (model section 0 item 9). */
+double whisker_eq5_thickness(double value, double n, double material,
+                             double D);
+/* (eq 5 solved for n is whisker_implied_n.) */
 
 
 #ifdef __cplusplus

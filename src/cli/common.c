@@ -238,7 +238,8 @@ int cli_fail(cli *c, whisker_status st, const whisker_error *err)
 	}
 	if (err) {
 		whisker_error_format(err, buf, sizeof buf);
-		fprintf(stderr, "%s: %s\n", c->prog, buf);
+		/* a message about a parameter given as an option: --NAME: ... */
+		fprintf(stderr, "%s: %s%s\n", c->prog, err->param && !err->file[0] ? "--" : "", buf);
 	} else {
 		fprintf(stderr, "%s: %s\n", c->prog, whisker_strerror(st));
 	}

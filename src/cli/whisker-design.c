@@ -775,9 +775,13 @@ static whisker_status row_design(options *o, whisker_csv *csv, batch *b,
 static whisker_status fail_at(whisker_error *err, whisker_status st,
                               const whisker_csv *csv, const char *prefix)
 {
-	char msg[sizeof err->msg];
+	char msg[sizeof err->msg], col[sizeof err->column];
+	int param = err->param;   /* about a parameter: its column */
 	snprintf(msg, sizeof msg, "%s%s", prefix, err->msg);
-	return whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), NULL, "%s", msg);
+	snprintf(col, sizeof col, "%s", err->column);
+	st = whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), param ? col : NULL, "%s", msg);
+	err->param = param;
+	return st;
 }
 
 static void tally_row(warn_tally *t, const options *o, const whisker_design *d,
@@ -1173,8 +1177,10 @@ static int run_sweep(options *o)
 			err = bp->err;
 			st = WHISKER_EIO;
 		} else {
+			char why[1200];
+			whisker_error_format(&bp->err, why, sizeof why);
 			st = whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "sweep row %llu: %s",
-			                  bp->fail_row + 1, bp->err.msg);
+			                  bp->fail_row + 1, why);
 		}
 	}
 	/* merge the warning counts; the first row of each code gives the text */

@@ -5,6 +5,8 @@
  * WHISKER_ENOSOLUTION whose message names it (warning W13). */
 
 #include "whisker.h"
+#include "warnings_internal.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -20,11 +22,9 @@
 #define SCAN_N 400
 #define BISECT_RTOL 1e-15
 
-static long pid(const char *name) { return whisker_param_lookup(name); }
-
-static void set_user(whisker_design *d, const char *name, double v)
+static void set_user(whisker_design *d, size_t id, double v)
 {
-	whisker_param_set(d, (size_t)pid(name), v, WHISKER_SRC_USER);
+	whisker_param_set(d, id, v, WHISKER_SRC_USER);
 }
 
 void whisker_target_init(whisker_target *t, whisker_target_kind kind,
@@ -77,10 +77,10 @@ static const whisker_target_info targets[] = {
 	{ "target-fr", "target_fr", "Hz", "target amplitude-peak frequency f_r (MODEL.md 5.1-5.3)", WHISKER_TARGET_FR, 0 },
 	{ "target-fn", "target_fn", "Hz", "target undamped natural frequency f_n", WHISKER_TARGET_FN, 0 },
 	{ "target-fd", "target_fd", "Hz", "target ring-down frequency f_d", WHISKER_TARGET_FD, 0 },
-	{ "target-sensitivity", "target_sensitivity", "V s/m", "target DC sensitivity dv/dU at --reference-speed (5.4)", WHISKER_TARGET_SENS, 0 },
-	{ "reference-speed", "reference_speed", "m/s", "speed U_ref at which --target-sensitivity applies", WHISKER_TARGET_SENS, 1 },
+	{ "target-sensitivity", "target_sensitivity", "V s/m", "target DC sensitivity dv/dU at reference-speed (5.4)", WHISKER_TARGET_SENS, 0 },
+	{ "reference-speed", "reference_speed", "m/s", "speed U_ref at which target-sensitivity applies", WHISKER_TARGET_SENS, 1 },
 	{ "target-umax", "target_umax", "m/s", "target speed at max-angle (or saturation voltage) (5.5)", WHISKER_TARGET_UMAX, 0 },
-	{ "target-range", "target_range", "m/s", "target speed range umin:umax (5.6; needs --resolution)", WHISKER_TARGET_RANGE, 0 },
+	{ "target-range", "target_range", "m/s", "target speed range umin:umax (5.6; needs resolution)", WHISKER_TARGET_RANGE, 0 },
 };
 #define NTARGET (sizeof targets / sizeof targets[0])
 
@@ -143,6 +143,28 @@ double whisker_target_value(const whisker_target *t, const whisker_prediction *p
 static double goal(const whisker_target *t)
 {
 	return t->kind == WHISKER_TARGET_RANGE ? t->value2 : t->value;
+}
+
+/* the target's entry of the vocabulary (for messages about it) */
+static const whisker_target_info *target_info(const whisker_target *t)
+{
+	for (size_t i = 0; i < NTARGET; i++)
+		if (targets[i].kind == t->kind && !targets[i].is_value2)
+			return &targets[i];
+	return &targets[0];
+}
+
+/* A target whose solution leaves the double range: a status naming it. */
+static whisker_status target_out_of_range(const whisker_target *t,
+                                          const char *what, whisker_error *err)
+{
+	const whisker_target_info *ti = target_info(t);
+	char num[WHISKER_NUMBUF];
+
+	whisker_format_double(goal(t), 0, num);
+	return whisker_fail_param(err, WHISKER_EUSAGE, ti->name,
+	                          "%s %s is out of the model's range (%s is not finite)",
+	                          num, ti->si_unit, what);
 }
 
 static int is_freq(whisker_target_kind k)
@@ -246,37 +268,37 @@ static int membrane_design(const whisker_design *base, const whisker_target *t,
                            double tau, double K, whisker_design *out,
                            double *value)
 {
-	double I = M_PI * pow(base->geom.D, 4) / 64, k1 = K - s->kappa;
+	double k1 = K - s->kappa;
 
 	if (!(k1 > 0))
 		return 0;
 	*out = *base;
 	if (t->solve == WHISKER_SOLVE_MODULUS) {
 		/* E1 = (K - kappa) h/(n I); k1 then follows from eq 5 */
-		double E1 = k1 * base->geom.h / (base->memb.n * I);
-		set_user(out, "modulus", E1);
-		set_user(out, "k1", NAN);
+		double E1 = whisker_eq5_material(k1, base->memb.n, base->geom.D, base->geom.h);
+		set_user(out, WHISKER_P_MODULUS, E1);
+		set_user(out, WHISKER_P_K1, NAN);
 		if (dm == WHISKER_DAMP_KV) {
-			set_user(out, "viscosity", tau * E1);
-			set_user(out, "b1", NAN);
+			set_user(out, WHISKER_P_VISCOSITY, tau * E1);
+			set_user(out, WHISKER_P_B1, NAN);
 		}
 		*value = E1;
 	} else {
 		/* section 0 item 9: h = n E1 I/(K - kappa) */
-		double h = base->memb.n * base->memb.E1 * I / k1;
-		set_user(out, "membrane-thickness", h);
-		set_user(out, "k1", NAN);
+		double h = whisker_eq5_thickness(k1, base->memb.n, base->memb.E1, base->geom.D);
+		set_user(out, WHISKER_P_MEMBRANE_THICKNESS, h);
+		set_user(out, WHISKER_P_K1, NAN);
 		if (dm == WHISKER_DAMP_KV) {
 			if (!isfinite(base->memb.mu1))
-				set_user(out, "viscosity", tau * base->memb.E1);
+				set_user(out, WHISKER_P_VISCOSITY, tau * base->memb.E1);
 			else
-				set_user(out, "viscosity", base->memb.mu1);
-			set_user(out, "b1", NAN);
+				set_user(out, WHISKER_P_VISCOSITY, base->memb.mu1);
+			set_user(out, WHISKER_P_B1, NAN);
 		}
 		*value = h;
 	}
 	if (dm != WHISKER_DAMP_KV)
-		set_user(out, "b1", s->b1);   /* fixed damping: B held (5.1) */
+		set_user(out, WHISKER_P_B1, s->b1);   /* fixed damping: B held (5.1) */
 	return 1;
 }
 
@@ -299,7 +321,7 @@ static whisker_status solve_membrane(const whisker_design *base,
                                      whisker_error *err)
 {
 	whisker_damping_model dm = t->damping;
-	double tau = NAN, Kr[2];
+	double tau = NAN, Kr[2] = { NAN, NAN };
 	int nroot, pick, other;
 	whisker_prediction p;
 	whisker_status st;
@@ -307,11 +329,11 @@ static whisker_status solve_membrane(const whisker_design *base,
 
 	if (!isfinite(base->memb.n))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-		                    "solving for %s needs the boundary constant n (--boundary-constant, from a reference module: n = k1 h/(E1 I)); it has no default",
+		                    "solving for %s needs the boundary constant n (boundary-constant, from a reference module: n = k1 h/(E1 I)); it has no default",
 		                    what);
 	if (t->solve == WHISKER_SOLVE_THICKNESS && !(base->memb.E1 > 0))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-		                    "solving for membrane-thickness needs the membrane modulus (--modulus)");
+		                    "solving for membrane-thickness needs the membrane modulus (modulus)");
 	tau = kv_tau(base, s);
 	if (dm == WHISKER_DAMP_AUTO)
 		dm = (t->solve == WHISKER_SOLVE_THICKNESS && isfinite(tau)) ? WHISKER_DAMP_KV
@@ -326,6 +348,8 @@ static whisker_status solve_membrane(const whisker_design *base,
 	if (st != WHISKER_OK)
 		return st;
 	pick = (nroot == 2 && t->root == WHISKER_ROOT_HIGH) ? 1 : 0;
+	if (!isfinite(Kr[pick]))
+		return target_out_of_range(t, "the required stiffness K", err);
 	if (t->root == WHISKER_ROOT_HIGH && nroot == 1)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no high root: this target has a single solution (fixed damping or a target fn, sensitivity or speed)");
@@ -333,6 +357,8 @@ static whisker_status solve_membrane(const whisker_design *base,
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "target below the sensors' own stiffness: required K = %.4g N m/rad <= k2 l^2 = %.4g N m/rad",
 		                    Kr[pick], s->kappa);
+	if (!isfinite(sol->value))
+		return target_out_of_range(t, whisker_solve_name(t->solve), err);
 	if (!verify(&sol->design, t, &p))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "the %s root K = %.4g N m/rad does not reproduce the target (zeta = %.6g at the limit of the branch)",
@@ -357,7 +383,7 @@ static whisker_status solve_membrane(const whisker_design *base,
 static whisker_design with_length(const whisker_design *base, double L)
 {
 	whisker_design d = *base;
-	set_user(&d, "length", L);
+	set_user(&d, WHISKER_P_LENGTH, L);
 	return d;
 }
 
@@ -374,6 +400,14 @@ static double length_residual(const whisker_design *base,
 	return whisker_target_value(t, &p) - goal(t);
 }
 
+/* Lower end of the length scan: a shaft is at least as long as its
+ * wetted part (whisker_design_check). */
+static double scan_lo(const whisker_design *base)
+{
+	double lo = base->geom.L * SCAN_LO;
+	return isfinite(base->geom.L_wet) && base->geom.L_wet > lo ? base->geom.L_wet : lo;
+}
+
 /* Bracketed root finding on L for the cases the closed forms do not cover
  * (partial submersion): scan a log grid, then bisect every sign change to
  * full precision.  roots[0] is the largest L (the low-zeta branch of a
@@ -385,7 +419,7 @@ static int length_bracket(const whisker_design *base, const whisker_target *t,
 	int n = 0;
 
 	for (int i = 0; i <= SCAN_N; i++) {
-		double L = L0 * SCAN_LO * pow(SCAN_HI / SCAN_LO, (double)i / SCAN_N);
+		double L = scan_lo(base) * pow(L0 * SCAN_HI / scan_lo(base), (double)i / SCAN_N);
 		double g = length_residual(base, t, L);
 
 		if (isfinite(g) && isfinite(prevg) && (g == 0 || (g > 0) != (prevg > 0))) {
@@ -429,7 +463,7 @@ static whisker_status solve_length(const whisker_design *base,
 	sol->damping = WHISKER_DAMP_FIXED;  /* K and B do not depend on L */
 	if (is_freq(t->kind) && isfinite(base->J))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-		                    "solving a frequency for length needs J from the geometry, but --inertia is given");
+		                    "solving a frequency for length needs J from the geometry, but inertia is given");
 	if (closed && t->kind == WHISKER_TARGET_SENS) {
 		/* 5.4: S ~ L^2 (a ~ int d z dz) */
 		Lr[0] = L0 * sqrt(t->value / (2 * s->p.a * t->value2));
@@ -486,7 +520,7 @@ static whisker_status solve_length(const whisker_design *base,
 		if (n == 0)
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 			                    "no length between %.3g and %.3g m reaches the target %s = %g (bracketed search)",
-			                    L0 * SCAN_LO, L0 * SCAN_HI, whisker_target_kind_name(t->kind), goal(t));
+			                    scan_lo(base), L0 * SCAN_HI, whisker_target_kind_name(t->kind), goal(t));
 		if (t->root == WHISKER_ROOT_HIGH && n < 2)
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 			                    "no high root: a single length reaches the target");
@@ -494,6 +528,8 @@ static whisker_status solve_length(const whisker_design *base,
 		Lr[1] = t->root == WHISKER_ROOT_HIGH ? roots[0] : roots[1];
 		nroot = n >= 2 ? 2 : 1;
 	}
+	if (isinf(Lr[0]))
+		return target_out_of_range(t, "the length", err);
 	if (!(Lr[0] > 0) || !isfinite(Lr[0]))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no positive length reaches the target");
@@ -521,9 +557,15 @@ static whisker_status solve_length(const whisker_design *base,
 static whisker_status check_target(const whisker_target *t, const base_state *s,
                                    whisker_solution *sol, whisker_error *err)
 {
-	if (!(t->value > 0) || !isfinite(t->value))
-		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-		                    "target %s must be positive and finite", whisker_target_kind_name(t->kind));
+	if (!(t->value > 0) || !isfinite(t->value)) {
+		const whisker_target_info *ti = target_info(t);
+		char num[WHISKER_NUMBUF];
+		if (!isfinite(t->value))
+			return whisker_fail_param(err, WHISKER_EUSAGE, ti->name, "must be finite");
+		whisker_format_double(t->value, 0, num);
+		return whisker_fail_param(err, WHISKER_EUSAGE, ti->name, "must be positive, got %s %s",
+		                          num, ti->si_unit);
+	}
 	if (t->kind == WHISKER_TARGET_SENS && (!(t->value2 > 0) || !isfinite(t->value2)))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
 		                    "a sensitivity target needs a positive reference speed");
@@ -540,7 +582,7 @@ static whisker_status check_target(const whisker_target *t, const base_state *s,
 			                    "speed range umin:umax needs 0 < umin < umax");
 		if (!isfinite(s->p.umin))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "a speed range target needs the voltage resolution (--resolution)");
+			                    "a speed range target needs the voltage resolution (resolution)");
 		/* 5.6: umax/umin = sqrt(C l theta_max/dv) whatever K and L */
 		have = s->p.umax / s->p.umin;
 		need = t->value2 / t->value;
@@ -592,6 +634,6 @@ whisker_status whisker_solve(const whisker_design *base,
 		}
 	}
 	if (st == WHISKER_ENOSOLUTION)
-		whisker_warn(&sol->warn, WHISKER_W13, 0, "%s", err->msg);
+		whisker_warn_no_root_(&sol->warn, err->msg);
 	return st;
 }

@@ -64,6 +64,22 @@ whisker_status whisker_fail(whisker_error *err, whisker_status st,
 	return st;
 }
 
+whisker_status whisker_fail_param(whisker_error *err, whisker_status st,
+                                  const char *name, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (!err)
+		return st;
+	whisker_error_clear(err);
+	snprintf(err->column, sizeof err->column, "%s", name ? name : "");
+	err->param = 1;
+	va_start(ap, fmt);
+	vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+	va_end(ap);
+	return st;
+}
+
 void whisker_error_format(const whisker_error *err, char *buf, size_t size)
 {
 	size_t n = 0;
@@ -78,8 +94,19 @@ void whisker_error_format(const whisker_error *err, char *buf, size_t size)
 			ADD("%ld:", err->line);
 		ADD(" ");
 	}
-	if (err->column[0])
+	if (err->column[0] && err->param && !err->file[0]) {
+		ADD("%s: ", err->column);   /* "boundary-constant: must be ..." */
+	} else if (err->column[0] && err->param) {
+		/* the batch spelling of a parameter: - as _ */
+		char col[sizeof err->column];
+		size_t i;
+		for (i = 0; err->column[i] && i + 1 < sizeof col; i++)
+			col[i] = err->column[i] == '-' ? '_' : err->column[i];
+		col[i] = '\0';
+		ADD("column \"%s\": ", col);
+	} else if (err->column[0]) {
 		ADD("column \"%s\": ", err->column);
+	}
 	ADD("%s", err->msg[0] ? err->msg : "error");
 #undef ADD
 }

@@ -3,17 +3,11 @@
  * W08), and one module's scale and ring-down fits combined (eq 8 check
  * (d): J_eff = K/(wd^2 + sigma^2), B = 2 J_eff sigma). */
 #include "whisker.h"
+#include "warnings_internal.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-
-/* eq 5 with I = pi D^4/64: n = k1 h/(E1 I) (or b1 h/(mu1 I)) */
-double whisker_implied_n(double value, double material, double D, double h)
-{
-	double I = M_PI * pow(D, 4) / 64;
-	return value * h / (material * I);
-}
 
 /* Row i as a point of y = n x, x = material I/h (eq 5); 0 if unusable. */
 static int row_point(const whisker_n_row *r, int damping, double *x, double *y,
@@ -24,7 +18,7 @@ static int row_point(const whisker_n_row *r, int damping, double *x, double *y,
 	*uy = damping ? r->u_b1 : r->u_k1;
 	if (!isfinite(*y) || !isfinite(mat))
 		return 0;
-	*x = mat * (M_PI * pow(r->D, 4) / 64) / r->h;
+	*x = whisker_eq5(1, mat, r->D, r->h);
 	return 1;
 }
 
@@ -115,18 +109,13 @@ whisker_status whisker_fit_n(const whisker_n_row *rows, size_t m,
 		nkv += fabs(q - 1) > WHISKER_KV_TOL;
 	}
 	if (nkv)
-		whisker_warn(&r->warn, WHISKER_W08, 0,
-		             "b1/k1 differs from mu1/E1 by more than %.0f %% in %zu of %zu rows (data inconsistency or transposition): row%s %s%s",
-		             100 * WHISKER_KV_TOL, nkv, m, nkv > 1 ? "s" : "", kvbuf, kvtrunc ? ", ..." : "");
+		whisker_warn_kv_rows_(&r->warn, nkv, m, kvbuf, kvtrunc);
 	origin_fit(rows, m, 0, &r->n_k_pooled, &r->u_n_k, &r->chi2_k, &r->m_k);
 	origin_fit(rows, m, 1, &r->n_b_pooled, &r->u_n_b, &r->chi2_b, &r->m_b);
 	if (!r->m_k && !r->m_b)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "no row has both modulus and k1, or viscosity and b1");
-	double nn = r->m_k ? r->n_k_pooled : r->n_b_pooled;
-	if (nn < 0.1 || nn > 10)
-		whisker_warn(&r->warn, WHISKER_W07, 0,
-		             "n = %.4g outside [0.1, 10]: check units (Table I has a 10^3 ambiguity)", nn);
+	whisker_warn_n_(&r->warn, "n", r->m_k ? r->n_k_pooled : r->n_b_pooled);
 	return WHISKER_OK;
 }
 
@@ -166,11 +155,9 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
 		m->u_K_dyn = sqrt(VAR2(2 * J_geom * sg, 2 * J_geom * wd) + w4 * uJ * uJ);
 		double uc = hypot(m->u_K_dyn, uK);
 		m->z_K = uc > 0 ? (m->K_dyn - K) / uc : (m->K_dyn == K ? 0 : INFINITY);
-		m->stiffness_agree = fabs(m->z_K) <= 3;
+		m->stiffness_agree = fabs(m->z_K) <= WHISKER_W10_Z;
 		if (!m->stiffness_agree)
-			whisker_warn(&m->warn, WHISKER_W10, 0,
-			             "static K = %.4g and dynamic K_dyn = J_geom wn^2 = %.4g N m/rad disagree by %.3g standard uncertainties (J_eff/J_geom = %.3g)",
-			             K, m->K_dyn, m->z_K, m->ratio);
+			whisker_warn_stiffness_(&m->warn, K, m->K_dyn, m->z_K, m->ratio);
 	}
 #undef VAR2
 	whisker_freqs f;

@@ -3,6 +3,7 @@
  * Ordinary least squares in closed form: T = K theta through the origin
  * and T = K theta + T0, pooled and per loading/unloading branch. */
 #include "whisker.h"
+#include "warnings_internal.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -179,10 +180,7 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 	if (isfinite(o->E1) && isfinite(o->D) && isfinite(o->h)) {
 		r->n = whisker_implied_n(r->k1, o->E1, o->D, o->h);
 		r->u_n = whisker_implied_n(r->u_k1, o->E1, o->D, o->h);
-		if (r->n < 0.1 || r->n > 10)
-			whisker_warn(&r->warn, WHISKER_W07, 0,
-			             "implied n = %.4g outside [0.1, 10]: check units (Table I has a 10^3 ambiguity)",
-			             r->n);
+		whisker_warn_n_(&r->warn, "implied n", r->n);
 	}
 	/* W10: fit quality (MODEL.md section 7) */
 	char buf[300];

@@ -173,7 +173,7 @@ whisker_status whisker_materials_rank(const whisker_design *base,
 	*nranked = 0;
 	if (!isfinite(base->memb.n))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-		                    "ranking materials needs the boundary constant n (--boundary-constant or a --preset): k1 = n E1 I/h");
+		                    "ranking materials needs the boundary constant n (boundary-constant or a preset): k1 = n E1 I/h");
 	if (!(goal > 0) || !isfinite(goal) ||
 	    (t->kind == WHISKER_TARGET_SENS && !(t->value2 > 0)))
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,

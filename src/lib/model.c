@@ -1,15 +1,15 @@
-/* model.c - the lumped model: inertia (MODEL.md section 4), stiffness and
+/* model.c - the lumped model: inertia (model section 4), stiffness and
  * damping (eq 1, 5), frequencies (eq 4), response (eq 2, 3 corrected),
- * settling (eq 8), stiffness ratios (eq 7), speed range and VIV (section 6),
- * and the checks of section 7. */
+ * settling (eq 8), stiffness ratios (eq 7), speed range and VIV (section 6);
+ * the checks of section 7 are warnings.c's. */
 #include "whisker.h"
+#include "warnings_internal.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stddef.h>
 #include <string.h>
 
-#define G0 9.80665
+#define below whisker_below_
 
 /* small integer powers without pow() (hot in sweeps) */
 static double ipow(double x, int k)
@@ -22,21 +22,48 @@ static double ipow(double x, int k)
 /* first root of cos(x) cosh(x) = -1 (clamped-free beam) */
 #define BETA1 1.8751040687119611
 
-/* MODEL.md section 0 item 4: thresholds are compared with a 1e-9 relative
- * tolerance, so 9.999999999999998 is not "below 10". */
-static int below(double x, double thr) { return x < thr - 1e-9 * fabs(thr); }
-static int above(double x, double thr) { return x > thr + 1e-9 * fabs(thr); }
+/* ------------------------------------------------------------------ */
+/* The membrane formulas (eq 5), one home each                         */
 
-static long pid(const char *name) { return whisker_param_lookup(name); }
+double whisker_disc_moment(double d)
+{
+	return M_PI * ipow(d, 4) / 64;
+}
+
+/* eq 5: k1 = n E1 I/h; a result out of the double range is refused by
+ * the callers (whisker_lumped names the input) */
+double whisker_eq5(double n, double material, double D, double h)
+{
+	return n * material * whisker_disc_moment(D) / h;
+}
+
+double whisker_eq5_material(double value, double n, double D, double h)
+{
+	return value * h / (n * whisker_disc_moment(D));
+}
+
+double whisker_eq5_thickness(double value, double n, double material, double D)
+{
+	return n * material * whisker_disc_moment(D) / value;
+}
+
+double whisker_implied_n(double value, double material, double D, double h)
+{
+	return value * h / (material * whisker_disc_moment(D));
+}
+
+/* ------------------------------------------------------------------ */
 
 static double tip_delta(const whisker_geometry *g)
 {
 	return isfinite(g->d_tip) ? g->d_tip - g->d : 0.0;
 }
 
+/* wetted-length <= length is checked (whisker_design_check); fmin only
+ * absorbs the 1e-9 slack of that check */
 static double wet_length(const whisker_geometry *g)
 {
-	return (isfinite(g->L_wet) && g->L_wet < g->L) ? g->L_wet : g->L;
+	return isfinite(g->L_wet) ? fmin(g->L_wet, g->L) : g->L;
 }
 
 /* Moments of the diameter d(z) = d0 + D z/L over the wetted part [0, Lw]:
@@ -68,142 +95,125 @@ double whisker_inertia_geometry(const whisker_design *dsg)
 	return rod + added + dsg->J_extra;
 }
 
-/* Parameter ids, looked up once (the names are the vocabulary's). */
-static struct {
-	long k1, b1, modulus, viscosity, n, D, h, d;
-} ids;
-
-static void lookup_ids_once(void)
-{
-	ids.k1 = pid("k1");
-	ids.b1 = pid("b1");
-	ids.modulus = pid("modulus");
-	ids.viscosity = pid("viscosity");
-	ids.n = pid("boundary-constant");
-	ids.D = pid("membrane-diameter");
-	ids.h = pid("membrane-thickness");
-	ids.d = pid("whisker-diameter");
-}
-
-static void lookup_ids(void)
-{
-	static pthread_once_t once = PTHREAD_ONCE_INIT;
-	pthread_once(&once, lookup_ids_once);
-}
-
-/* eq 5 with I = pi D^4/64; k1 is used as given unless modulus, n or the
- * membrane geometry were set later (by a more specific source). */
-static int membrane_from_eq5(const whisker_design *dsg, long given,
-                             long material)
+/* eq 5: k1 is used as given unless modulus, n or the membrane geometry
+ * were set later (by a more specific source); likewise b1. */
+static int membrane_from_eq5(const whisker_design *dsg, size_t given,
+                             size_t material)
 {
 	unsigned char s = dsg->src[given];
-	double v = whisker_param_value(dsg, (size_t)given);
+	double v = whisker_param_value(dsg, given);
 
 	if (!isfinite(v))
 		return 1;
-	return dsg->src[material] > s || dsg->src[ids.n] > s ||
-	       dsg->src[ids.D] > s || dsg->src[ids.h] > s;
+	return dsg->src[material] > s || dsg->src[WHISKER_P_BOUNDARY_CONSTANT] > s ||
+	       dsg->src[WHISKER_P_MEMBRANE_DIAMETER] > s ||
+	       dsg->src[WHISKER_P_MEMBRANE_THICKNESS] > s;
 }
 
 static whisker_status membrane(const whisker_design *dsg, double *k1,
                                double *b1, whisker_error *err)
 {
 	const whisker_membrane *m = &dsg->memb;
-	double I = M_PI * ipow(dsg->geom.D, 4) / 64, h = dsg->geom.h;
+	double D = dsg->geom.D, h = dsg->geom.h;
 
-	lookup_ids();
-	if (membrane_from_eq5(dsg, ids.k1, ids.modulus)) {
+	if (membrane_from_eq5(dsg, WHISKER_P_K1, WHISKER_P_MODULUS)) {
 		if (!isfinite(m->E1))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "no membrane stiffness: give --k1, or --modulus with --boundary-constant, or a --preset");
+			                    "no membrane stiffness: give k1, or modulus with boundary-constant, or a preset");
 		if (!isfinite(m->n))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "--modulus needs --boundary-constant (n of eq 5, e.g. from whisker-fit n); it has no default");
-		if (!(h > 0) || !(dsg->geom.D > 0))
-			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "membrane-diameter and membrane-thickness must be positive");
-		*k1 = m->n * m->E1 * I / h;
+			                    "modulus needs boundary-constant (n of eq 5, e.g. from whisker-fit n); it has no default");
+		*k1 = whisker_eq5(m->n, m->E1, D, h);
 	} else {
 		*k1 = m->k1;
 	}
-	if (membrane_from_eq5(dsg, ids.b1, ids.viscosity)) {
+	if (membrane_from_eq5(dsg, WHISKER_P_B1, WHISKER_P_VISCOSITY)) {
 		if (!isfinite(m->mu1))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "no membrane damping: give --b1, or --viscosity with --boundary-constant, or a --preset");
+			                    "no membrane damping: give b1, or viscosity with boundary-constant, or a preset");
 		if (!isfinite(m->n))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "--viscosity needs --boundary-constant (n of eq 5); it has no default");
-		*b1 = m->n * m->mu1 * I / h;
+			                    "viscosity needs boundary-constant (n of eq 5); it has no default");
+		*b1 = whisker_eq5(m->n, m->mu1, D, h);
 	} else {
 		*b1 = m->b1;
 	}
 	return WHISKER_OK;
 }
 
-static whisker_status check_inputs(const whisker_design *dsg, whisker_error *err)
+/* ------------------------------------------------------------------ */
+/* Results out of range: a status naming the input                      */
+
+/* The input that most likely pushed a result out of the double range:
+ * of the parameters with a finite non-zero value, the one farthest, in
+ * decades, from its default (or from 1 where there is none). */
+static size_t culprit(const whisker_design *dsg)
 {
-#define NEED(cond, name, what) \
-	if (!(cond)) \
-		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "%s must %s", name, what)
-#define POS(v, name) NEED((v) > 0 && isfinite(v), name, "be positive and finite")
-#define NONNEG(v, name) NEED(!((v) < 0) && !isinf(v), name, "not be negative")
-	const whisker_geometry *g = &dsg->geom;
-	POS(g->L, "length");
-	POS(g->d, "whisker-diameter");
-	POS(g->rho_w, "whisker-density");
-	POS(g->E_w, "whisker-modulus");
-	POS(dsg->fluid.rho, "fluid-density");
-	POS(dsg->fluid.nu, "kinematic-viscosity");
-	POS(dsg->fluid.St, "strouhal");
-	POS(dsg->c_w, "shaft-coefficient");
-	POS(dsg->settle, "settling-fraction");
-	POS(dsg->sens.theta_max, "max-angle");
-	POS(dsg->sens.C, "calibration");
-	NONNEG(g->ell, "follicle-length");
-	NONNEG(dsg->fluid.Ca, "added-mass");
-	NONNEG(dsg->fluid.cd, "drag-coefficient");
-	NONNEG(dsg->sens.k2, "sensor-stiffness");
-	NONNEG(dsg->sens.b2, "sensor-damping");
-	NONNEG(dsg->J_extra, "inertia-extra");
-	NONNEG(dsg->memb.k1, "k1");
-	NONNEG(dsg->memb.b1, "b1");
-	NONNEG(dsg->memb.E1, "modulus");
-	NONNEG(dsg->memb.mu1, "viscosity");
-	NONNEG(dsg->U_lo, "speed-min");
-	NONNEG(dsg->U_hi, "speed-max");
-	NONNEG(dsg->F0, "force-amplitude");
-	NEED(dsg->settle < 1, "settling-fraction", "lie between 0 and 1");
-	NEED(!(g->d_tip < 0), "tip-diameter", "not be negative");
-	NEED(isnan(g->L_wet) || g->L_wet > 0, "wetted-length", "be positive");
-	NEED(isnan(dsg->J) || dsg->J > 0, "inertia", "be positive");
-	NEED(isnan(dsg->freq) || dsg->freq > 0, "frequency", "be positive");
-	NEED(isnan(dsg->sens.dv) || dsg->sens.dv > 0, "resolution", "be positive");
-	NEED(isnan(dsg->sens.v_sat) || dsg->sens.v_sat > 0, "saturation-voltage", "be positive");
-	NEED(isnan(dsg->U) || isfinite(dsg->U), "speed", "be finite");
-	NEED(!(dsg->U_lo > dsg->U_hi), "speed-min", "not be above speed-max");
-#undef NEED
-#undef POS
-#undef NONNEG
+	whisker_design def;
+	size_t best = 0;
+	double score = -1;
+
+	whisker_design_defaults(&def);
+	for (size_t id = 0; id < whisker_param_count(); id++) {
+		double x = whisker_param_value(dsg, id), r = whisker_param_value(&def, id), s;
+		if (!isfinite(x) || x == 0)
+			continue;
+		if (!isfinite(r) || r == 0)
+			r = 1;
+		s = fabs(log10(fabs(x)) - log10(fabs(r)));
+		if (s > score) {
+			score = s;
+			best = id;
+		}
+	}
+	return best;
+}
+
+static whisker_status out_of_range(const whisker_design *dsg, const char *what,
+                                   whisker_error *err)
+{
+	const whisker_param_info *pi = whisker_param_get(culprit(dsg));
+	char num[WHISKER_NUMBUF];
+	int unit = strcmp(pi->si_unit, "1") != 0;
+
+	whisker_format_double(whisker_param_value(dsg, (size_t)(pi - whisker_param_get(0))), 0, num);
+	return whisker_fail_param(err, WHISKER_EUSAGE, pi->name,
+	                          "%s%s%s is out of the model's range (%s is not finite)",
+	                          num, unit ? " " : "", unit ? pi->si_unit : "", what);
+}
+
+/* eq 1 with the membrane values used (k1 and b1 as given or from eq 5) */
+static whisker_status lumped(const whisker_design *dsg, double *k1, double *b1,
+                             double *K, double *B, double *J, whisker_error *err)
+{
+	double ell = dsg->geom.ell;
+	whisker_status st = whisker_design_check(dsg, err);
+
+	*k1 = *b1 = NAN;
+	if (st == WHISKER_OK)
+		st = membrane(dsg, k1, b1, err);
+	if (st != WHISKER_OK)
+		return st;
+	/* eq 1: K = k1 + k2 l^2, B = b1 + b2 l^2 */
+	*K = *k1 + dsg->sens.k2 * ell * ell;
+	*B = *b1 + dsg->sens.b2 * ell * ell;
+	*J = isfinite(dsg->J) ? dsg->J : whisker_inertia_geometry(dsg);
+	if (!isfinite(*K))
+		return out_of_range(dsg, isfinite(*k1) ? "K" : "k1", err);
+	if (!isfinite(*B))
+		return out_of_range(dsg, isfinite(*b1) ? "B" : "b1", err);
+	if (!isfinite(*J) || !(*J > 0))
+		return out_of_range(dsg, "J", err);
+	if (!(*K > 0))
+		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "total stiffness K must be positive");
 	return WHISKER_OK;
 }
 
 whisker_status whisker_lumped(const whisker_design *dsg, double *K, double *B,
                               double *J, whisker_error *err)
 {
-	double k1 = NAN, b1 = NAN, ell = dsg->geom.ell;
-	whisker_status st = check_inputs(dsg, err);
-
-	if (st == WHISKER_OK)
-		st = membrane(dsg, &k1, &b1, err);
-	if (st != WHISKER_OK)
-		return st;
-	/* eq 1: K = k1 + k2 l^2, B = b1 + b2 l^2 */
-	*K = k1 + dsg->sens.k2 * ell * ell;
-	*B = b1 + dsg->sens.b2 * ell * ell;
-	*J = isfinite(dsg->J) ? dsg->J : whisker_inertia_geometry(dsg);
-	if (!(*K > 0))
-		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "total stiffness K must be positive");
-	return WHISKER_OK;
+	double k1, b1;
+	return lumped(dsg, &k1, &b1, K, B, J, err);
 }
 
 /* eq 4 and MODEL.md section 2 check (c): wr < wd < wn; the peak exists only
@@ -241,13 +251,11 @@ double whisker_settling_time(double B, double J, double eps)
 double whisker_bending_frequency(const whisker_design *dsg)
 {
 	const whisker_geometry *g = &dsg->geom;
-	double Iw = M_PI * ipow(g->d, 4) / 64;
+	double Iw = whisker_disc_moment(g->d);
 	double added = dsg->fluid.medium == WHISKER_WATER ? dsg->fluid.Ca * dsg->fluid.rho : 0;
 	double mlin = (g->rho_w + added) * M_PI * g->d * g->d / 4;
 	return BETA1 * BETA1 / (2 * M_PI) * sqrt(g->E_w * Iw / (mlin * ipow(g->L, 4)));
 }
-
-static void checks(const whisker_design *dsg, whisker_prediction *p);
 
 static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
                               int text, whisker_error *err);
@@ -264,35 +272,57 @@ whisker_status whisker_predict_codes(const whisker_design *dsg,
 	return predict(dsg, p, 0, err);
 }
 
+/* A prediction must not pass an overflow on as blanks or zeros: every
+ * output that is defined for this design must be finite. */
+static const char *not_finite(const whisker_design *dsg, const whisker_prediction *p)
+{
+#define NEED(cond, x) do { if ((cond) && !isfinite(p->x)) return #x; } while (0)
+	NEED(1, wn); NEED(1, fn); NEED(1, zeta); NEED(1, sigma);
+	NEED(p->has_fd, fd); NEED(p->has_fr, fr); NEED(p->has_fr && p->zeta > 0, peak_gain); /* undamped: unbounded */
+	NEED(p->B > 0, ts); NEED(p->B > 0, ts_eps);
+	NEED(1, J_geom); NEED(1, A); NEED(1, z_cp); NEED(1, kstar); NEED(1, f_bend);
+	NEED(1, a); NEED(dsg->fluid.rho * dsg->fluid.cd > 0, umax);
+	NEED(isfinite(dsg->sens.dv) && p->a > 0, umin);
+	NEED(1, u_cf); NEED(1, u_il); NEED(1, B_f); NEED(1, self_weight);
+	NEED(isfinite(dsg->memb.E1), kstar_paper);
+	NEED(isfinite(dsg->memb.E1) || isfinite(dsg->memb.n), n);
+	NEED(isfinite(dsg->memb.mu1) && isfinite(dsg->memb.E1), tau);
+	NEED(isfinite(dsg->U), theta_dc); NEED(isfinite(dsg->U), v_dc);
+	NEED(isfinite(dsg->freq), theta_ac); NEED(isfinite(dsg->freq), v_ac);
+	NEED(isfinite(dsg->freq), phase);
+#undef NEED
+	return NULL;
+}
+
 static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
                               int text, whisker_error *err)
 {
 	const whisker_geometry *g = &dsg->geom;
 	const whisker_fluid *fl = &dsg->fluid;
 	const whisker_sensors *s = &dsg->sens;
-	double I = M_PI * ipow(g->D, 4) / 64, Iw = M_PI * ipow(g->d, 4) / 64;
+	double I = whisker_disc_moment(g->D), Iw = whisker_disc_moment(g->d);
 	double Md, ell = g->ell;
 	whisker_freqs f;
 	whisker_status st;
+	const char *bad;
 
 	/* the message texts (most of the struct) are written only when set */
 	memset(p, 0, offsetof(whisker_prediction, warn));
 	p->warn.mask = p->warn.severe = 0;
 	p->warn.notext = !text;
-	st = whisker_lumped(dsg, &p->K, &p->B, &p->J, err);
+	/* k1 and b1 are reported as used: as given, or from eq 5 */
+	st = lumped(dsg, &p->k1, &p->b1, &p->K, &p->B, &p->J, err);
 	if (st != WHISKER_OK)
 		return st;
-	p->k1 = p->K - s->k2 * ell * ell;
-	p->b1 = p->B - s->b2 * ell * ell;
 	/* the n that made k1 (eq 5), or the one a given k1 implies with E1 (W07) */
-	if (membrane_from_eq5(dsg, ids.k1, ids.modulus))
+	if (membrane_from_eq5(dsg, WHISKER_P_K1, WHISKER_P_MODULUS))
 		p->n = dsg->memb.n;
-	else if (isfinite(dsg->memb.E1) && dsg->memb.E1 > 0 && g->h > 0 && g->D > 0)
-		p->n = p->k1 * g->h / (dsg->memb.E1 * I);
+	else if (isfinite(dsg->memb.E1))
+		p->n = whisker_implied_n(p->k1, dsg->memb.E1, g->D, g->h);
 	else
 		p->n = dsg->memb.n;
 	p->J_geom = whisker_inertia_geometry(dsg);
-	p->tau = (isfinite(dsg->memb.mu1) && dsg->memb.E1 > 0) ? dsg->memb.mu1 / dsg->memb.E1 : NAN;
+	p->tau = isfinite(dsg->memb.mu1) && isfinite(dsg->memb.E1) ? dsg->memb.mu1 / dsg->memb.E1 : NAN;
 
 	whisker_frequencies(p->K, p->B, p->J, &f);
 	p->wn = f.wn;
@@ -313,7 +343,7 @@ static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
 	p->z_cp = Md / p->A;
 	p->a = s->C * ell * 0.5 * fl->rho * fl->cd * Md / p->K;   /* eq 2 */
 	p->kstar = dsg->c_w * g->E_w * Iw / (g->L * p->K);        /* eq 7, physical */
-	p->kstar_paper = (isfinite(dsg->memb.E1) && dsg->memb.E1 > 0)
+	p->kstar_paper = isfinite(dsg->memb.E1)
 		? g->E_w * Iw * g->h / (dsg->memb.E1 * I * g->L) : NAN; /* eq 7 as printed */
 	p->f_bend = whisker_bending_frequency(dsg);
 
@@ -327,9 +357,10 @@ static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
 	/* linearised in-line hydrodynamic damping, rho cd U int d z^2 dz */
 	p->B_f = fl->rho * fl->cd * (isfinite(dsg->U) ? fabs(dsg->U) : dsg->U_lo) * dz_moment(g, 2);
 	{
+		/* model section 7, W15: (rho_w - rho) g pi/4 int d^2 z dz / K */
 		double dl = tip_delta(g), d0 = g->d, L = g->L;
 		double d2z = L * L * (d0 * d0 / 2 + 2 * d0 * dl / 3 + dl * dl / 4);
-		p->self_weight = (g->rho_w - fl->rho) * G0 * M_PI / 4 * d2z / p->K;
+		p->self_weight = (g->rho_w - fl->rho) * WHISKER_G0 * M_PI / 4 * d2z / p->K;
 	}
 
 	p->theta_dc = p->v_dc = NAN;
@@ -345,87 +376,8 @@ static whisker_status predict(const whisker_design *dsg, whisker_prediction *p,
 		p->v_ac = s->C * ell * p->theta_ac;
 		p->phase = lag;
 	}
-	checks(dsg, p);
+	if ((bad = not_finite(dsg, p)))
+		return out_of_range(dsg, bad, err);
+	whisker_warn_prediction_(dsg, p);
 	return WHISKER_OK;
-}
-
-/* MODEL.md section 7 (with section 0 items 11-13). */
-static void checks(const whisker_design *dsg, whisker_prediction *p)
-{
-	const whisker_geometry *g = &dsg->geom;
-	const whisker_fluid *fl = &dsg->fluid;
-	whisker_warnings *w = &p->warn;
-	double fb = p->f_bend;
-
-	if (below(p->kstar, 10))
-		whisker_warn(w, WHISKER_W01, !above(p->kstar, 1),
-		             "k* = %.3g %s: rigid-shaft assumption %s (c_w = %g, n = %.4g)",
-		             p->kstar, above(p->kstar, 1) ? "< 10" : "<= 1",
-		             above(p->kstar, 1) ? "doubtful" : "invalid", dsg->c_w, p->n);
-	if (above(p->fn, fb / 3))
-		whisker_warn(w, WHISKER_W02, !below(p->fn, fb),
-		             "fn = %.4g Hz %s: the lumped mode is not separated from shaft bending (f_b1 = %.4g Hz, clamped-free bound)",
-		             p->fn, below(p->fn, fb) ? "> f_b1/3" : ">= f_b1", fb);
-	if (!below(p->zeta, 1))
-		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1: overdamped, no resonance peak and no ring-down frequency; eq 8 and the log decrement do not apply", p->zeta);
-	else if (!below(p->zeta, M_SQRT1_2))
-		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1/sqrt(2): no resonance peak (fr undefined); use fn and fd", p->zeta);
-	else if (below(p->zeta, 1e-3))
-		whisker_warn(w, WHISKER_W03, 0, "zeta = %.3g < 1e-3: settling takes very long (ts = %.4g s)", p->zeta, p->ts);
-	if (isfinite(p->theta_dc)) {
-		double th = fabs(p->theta_dc);
-		if (above(th, dsg->sens.theta_max))
-			whisker_warn(w, WHISKER_W04, 1, "theta = %.4g rad at U = %g m/s exceeds max-angle %.4g rad (saturation)", th, dsg->U, dsg->sens.theta_max);
-		else if (above(th, 0.27))
-			whisker_warn(w, WHISKER_W04, 0, "theta = %.4g rad at U = %g m/s beyond the tested linear range 0.27 rad (geometric error ~theta^2 = %.2g %%, MODEL.md section 0 item 12)", th, dsg->U, 100 * th * th);
-	}
-	if (isfinite(dsg->U)) {
-		double u = fabs(dsg->U), re = u * g->d / fl->nu;
-		if (below(u, dsg->U_lo) || above(u, dsg->U_hi))
-			whisker_warn(w, WHISKER_W05, 0, "U = %g m/s outside the operating range %g-%g m/s: extrapolation", dsg->U, dsg->U_lo, dsg->U_hi);
-		else if (re <= 1 || re >= 2e5)
-			whisker_warn(w, WHISKER_W05, 0, "Re = %.4g outside the cd-model range 1-2e5", re);
-		/* section 6: reduced velocity bands, for fn and for f_b1 */
-		{
-			double fs[2] = { p->fn, fb };
-			const char *nm[2] = { "fn", "f_b1" };
-			for (int i = 0; i < 2; i++) {
-				double ur = u / (fs[i] * g->d);
-				if (!below(ur, 4) && !above(ur, 12)) {
-					whisker_warn(w, WHISKER_W06, 0, "U_r = U/(%s d) = %.3g in the cross-flow lock-in band 4-12 (%s = %.4g Hz)", nm[i], ur, nm[i], fs[i]);
-					break;
-				}
-				if (!below(ur, 1.5) && !above(ur, 4)) {
-					whisker_warn(w, WHISKER_W06, 0, "U_r = U/(%s d) = %.3g in the in-line lock-in band 1.5-4 (%s = %.4g Hz)", nm[i], ur, nm[i], fs[i]);
-					break;
-				}
-			}
-		}
-	}
-	if (isfinite(p->n) && (below(p->n, 0.1) || above(p->n, 10)))
-		whisker_warn(w, WHISKER_W07, 0, "implied n = %.4g outside [0.1, 10]: check units (Table I has a 10^3 ambiguity)", p->n);
-	if (isfinite(p->tau) && p->tau > 0 && p->k1 > 0) {
-		double r = p->b1 / p->k1, dev = (r - p->tau) / p->tau;
-		if (above(fabs(dev), 0.2))
-			whisker_warn(w, WHISKER_W08, 0, "b1/k1 = %.4g s differs from mu1/E1 = %.4g s by %+.0f %%: inconsistent data or transposed values", r, p->tau, 100 * dev);
-	}
-	{
-		double kl2 = dsg->sens.k2 * g->ell * g->ell;
-		if (above(kl2, 0.1 * p->k1))
-			whisker_warn(w, WHISKER_W09, 0, "k2 l^2 = %.4g N m/rad > 0.1 k1: sensor stiffness not negligible (eqs 6, 7 neglect it)", kl2);
-	}
-	{
-		double fa = isfinite(dsg->freq) ? dsg->freq : (p->has_fr ? p->fr : p->fn);
-		if (above(fa, 0.3 * fb))
-			whisker_warn(w, WHISKER_W11, 0, "%s = %.4g Hz > 0.3 f_b1: higher shaft modes, AC predictions invalid above %.3g Hz",
-			             isfinite(dsg->freq) ? "forcing" : (p->has_fr ? "fr" : "fn"), fa, 0.3 * fb);
-	}
-	if (!isfinite(dsg->J) && dsg->src[ids.d] < WHISKER_SRC_USER)
-		whisker_warn(w, WHISKER_W12, 0, "J = %.4g kg m^2 from the default shaft geometry (d = %.4g mm): B, K_dyn and every frequency are only as good as J",
-		             p->J, 1e3 * g->d);
-	if (above(p->B_f, 0.2 * p->B))
-		whisker_warn(w, WHISKER_W14, 0, "hydrodynamic damping B_f = %.3g N m s/rad is %.3g B at U = %g m/s: the resonance is overstated",
-		             p->B_f, p->B > 0 ? p->B_f / p->B : INFINITY, isfinite(dsg->U) ? fabs(dsg->U) : dsg->U_lo);
-	if (above(fabs(p->self_weight), 0.1 * dsg->sens.theta_max))
-		whisker_warn(w, WHISKER_W15, 0, "self-weight offset %.3g rad > 0.1 max-angle: orientation matters", p->self_weight);
 }

@@ -5,6 +5,7 @@
 #include "whisker.h"
 #include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -82,21 +83,39 @@ static int has_u(const double *u, size_t i)
 	return isfinite(u[i]) && u[i] > 0;
 }
 
+/* "u-modulus": the option spelling of parameter i's uncertainty */
+static const char *u_name(size_t i, char *buf, size_t size)
+{
+	snprintf(buf, size, "u-%s", whisker_param_get(i)->name);
+	return buf;
+}
+
 static whisker_status check_u(const whisker_design *dsg, const double *u,
                               whisker_error *err)
 {
 	size_t np = whisker_param_count();
+	char nm[80];
 
 	for (size_t i = 0; i < np; i++) {
 		const whisker_param_info *pi = whisker_param_get(i);
 		if (u[i] < 0 || isinf(u[i]))
-			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "u-%s must be a finite standard uncertainty >= 0", pi->name);
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "must be a finite standard uncertainty >= 0");
 		if (has_u(u, i) && !isfinite(whisker_param_value(dsg, i)))
-			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "u-%s is given but %s has no value", pi->name, pi->name);
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "is given but %s has no value", pi->name);
 	}
 	return WHISKER_OK;
+}
+
+/* "1e+300 Pa" */
+static void show(double v, const char *si_unit, char *buf, size_t size)
+{
+	char num[WHISKER_NUMBUF];
+	int unit = strcmp(si_unit, "1") != 0;
+
+	whisker_format_double(v, 0, num);
+	snprintf(buf, size, "%s%s%s", num, unit ? " " : "", unit ? si_unit : "");
 }
 
 /* outputs of d into y (NAN where undefined); 0 if the model rejects d */
@@ -159,6 +178,19 @@ whisker_status whisker_gum(const whisker_design *dsg, const double *u,
 			continue;
 		x = whisker_param_value(dsg, i);
 		h = step_rel * fmax(fabs(x), u[i]);
+		/* a difference step beyond the value itself is no derivative at
+		 * x: the uncertainty is too large for a first-order result */
+		if (x != 0 && !(h < fabs(x))) {
+			char nm[80], us[WHISKER_NUMBUF + 32], xs[WHISKER_NUMBUF + 32];
+			const whisker_param_info *pi = whisker_param_get(i);
+			free(y0);
+			free(undef);
+			show(u[i], pi->si_unit, us, sizeof us);
+			show(x, pi->si_unit, xs, sizeof xs);
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "%s is too large for first-order propagation at %s = %s (use Monte Carlo)",
+			                          us, pi->name, xs);
+		}
 		d = *dsg;
 		whisker_param_set(&d, i, x + h, dsg->src[i]);
 		okp = outputs(&d, yp, no);
@@ -166,11 +198,14 @@ whisker_status whisker_gum(const whisker_design *dsg, const double *u,
 		whisker_param_set(&d, i, x - h, dsg->src[i]);
 		okm = outputs(&d, ym, no);
 		if (!okp && !okm) {
+			char nm[80], hs[WHISKER_NUMBUF + 32];
+			const whisker_param_info *pi = whisker_param_get(i);
 			free(y0);
 			free(undef);
-			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
-			                    "cannot propagate u-%s: the model rejects %s +- %g",
-			                    whisker_param_get(i)->name, whisker_param_get(i)->name, h);
+			show(h, pi->si_unit, hs, sizeof hs);
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "cannot propagate: the model rejects %s +- %s",
+			                          pi->name, hs);
 		}
 		for (size_t j = 0; j < no; j++) {
 			/* central where both sides are valid, else one-sided
@@ -185,7 +220,17 @@ whisker_status whisker_gum(const whisker_design *dsg, const double *u,
 			}
 			if (dy != 0)
 				changed = 1;
-			var[j] += dy * dy * u[i] * u[i];   /* GUM eq 10 */
+			/* GUM eq 10, as (c_i u_i)^2: dy dy u u would underflow
+			 * to 0 for a tiny sensitivity and a huge u */
+			var[j] += (dy * u[i]) * (dy * u[i]);
+			if (!isfinite(var[j])) {
+				char nm[80];
+				free(y0);
+				free(undef);
+				return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+				                          "is out of range: the uncertainty of %s is not finite",
+				                          whisker_output_get(j)->name);
+			}
 		}
 		if (unused)
 			unused[i] = !changed;

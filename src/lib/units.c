@@ -337,6 +337,23 @@ static whisker_status factor_locked(const char *unit, const char *si_unit,
 	}
 	pf = rad_power(from);
 	pt = rad_power(to);
+	/* a dimensionless parameter (a coefficient, a ratio) takes a plain
+	 * number or a percentage: udunits would take 15deg as 0.26, and
+	 * m/mm as 1000 */
+	if (strcmp(si_unit, "1") == 0 && strcmp(unit, "%") != 0 && strcmp(unit, "percent") != 0) {
+		const char *got = ut_are_convertible(from, to) && pf == 0 ? NULL : dimension_of_locked(from);
+		char gotp[96];
+		ut_free(from);
+		ut_free(to);
+		if (!got)
+			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
+			                    "expected a dimensionless number (a plain number or %%), got the unit %s",
+			                    shown);
+		with_article(got, gotp, sizeof gotp);
+		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
+		                    "expected a dimensionless number (a plain number or %%), got %s (%s)",
+		                    gotp, shown);
+	}
 	/* udunits takes rad as 1, so "5%" would pass as an angle: a plain
 	 * angle must be given in an angle unit (or as a bare number). */
 	if (!ut_are_convertible(from, to) ||

@@ -59,7 +59,7 @@ expect_fail 64 "unknown option" "unknown option" -- "$D" --bogus
 expect_fail 64 "needs a value" "missing option value" -- "$D" --length
 expect_fail 64 "k1" "no membrane given" -- "$D"
 expect_fail 64 "boundary-constant" "modulus without n" -- "$D" --modulus 20kPa --viscosity 6
-expect_fail 64 "length must be positive" "negative length" -- "$D" --preset EF10 --length -1
+expect_fail 64 "--length: must be positive, got -1 m" "negative length" -- "$D" --preset EF10 --length -1
 expect_fail 64 "--format" "bad --format" -- "$D" --preset EF10 --format xml
 expect_fail 64 "--precision" "bad --precision" -- "$D" --preset EF10 --precision 0
 
@@ -116,7 +116,7 @@ is_eq "$(wc -l <b3.csv | tr -d ' ')" 5 "two files: one header, four rows"
 printf 'modulus\n40kPa\n' >badcell.csv
 expect_fail 65 'badcell.csv:2: column "modulus": not a number: "40kPa"' "unit inside a cell is not a number" -- "$D" --preset EF10 badcell.csv
 printf 'length\n0.17\n-1\n0.2\n' >neg.csv
-expect_fail 65 "neg.csv:3: length must be positive" "bad row value is a data error at its line" -- "$D" --preset EF10 neg.csv
+expect_fail 65 'neg.csv:3: column "length": must be positive' "bad row value is a data error at its line" -- "$D" --preset EF10 neg.csv
 "$D" --preset EF10 --skip-bad-rows neg.csv >sk.csv 2>sk.err
 is_eq "$(wc -l <sk.csv | tr -d ' ')" 3 "--skip-bad-rows keeps the good rows"
 grep -q "skipped 1 bad row" sk.err; ok $? "--skip-bad-rows counts"

@@ -197,8 +197,12 @@ int main(void)
 		whisker_param_set(&d, (size_t)whisker_param_lookup("wetted-length"), 0.12, WHISKER_SRC_USER);
 		if (solve_ok(&d, &t, &s, "tapered, partly wet fr->L (bracketed)"))
 			ok(s.value > 0.12, "bracketed L = %.6g m", s.value);
+		whisker_target_init(&t, WHISKER_TARGET_UMAX, 5, WHISKER_SOLVE_LENGTH);
+		if (solve_ok(&d, &t, &s, "partly wet umax->L (bracketed)"))
+			ok(s.value >= 0.12, "bracketed L = %.6g m >= wetted-length", s.value);
+		/* a faster umax needs a shaft shorter than its wetted part */
 		whisker_target_init(&t, WHISKER_TARGET_UMAX, 20, WHISKER_SOLVE_LENGTH);
-		solve_ok(&d, &t, &s, "partly wet umax->L (bracketed)");
+		no_solution(&d, &t, "no length between 0.12 and", "partly wet umax 20 m/s: L < wetted-length");
 		whisker_target_init(&t, WHISKER_TARGET_FR, 400, WHISKER_SOLVE_LENGTH);
 		no_solution(&d, &t, "no length between", "partly wet 400 Hz");
 		/* J given: length cannot move f */

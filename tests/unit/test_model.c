@@ -226,7 +226,8 @@ int main(void)
 		whisker_param_set(&d, (size_t)whisker_param_lookup("modulus"), 20e3, WHISKER_SRC_USER);
 		ok(whisker_predict(&d, &p, &err) == WHISKER_EUSAGE && strstr(err.msg, "boundary-constant"), "modulus without n: %s", err.msg);
 		whisker_param_set(&d, (size_t)whisker_param_lookup("length"), -1, WHISKER_SRC_USER);
-		ok(whisker_predict(&d, &p, &err) == WHISKER_EUSAGE && strstr(err.msg, "length"), "negative length: %s", err.msg);
+		ok(whisker_predict(&d, &p, &err) == WHISKER_EUSAGE && err.param && !strcmp(err.column, "length") &&
+		   !strcmp(err.msg, "must be positive, got -1 m"), "negative length: %s: %s", err.column, err.msg);
 	}
 	/* umin and the section 5.6 ratio U_max/U_min = sqrt(C l theta_max/dv) */
 	{
