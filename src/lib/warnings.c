@@ -16,6 +16,8 @@ void whisker_warn_zeta_(whisker_warnings *w, double zeta, double ts)
 		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1: overdamped, no resonance peak and no ring-down frequency; eq 8 and the log decrement do not apply", zeta);
 	else if (!below(zeta, WHISKER_W03_NO_PEAK))
 		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1/sqrt(2): no resonance peak (fr undefined); use fn and fd", zeta);
+	else if (zeta == 0)
+		whisker_warn(w, WHISKER_W03, 0, "zeta = 0: undamped, the free response never settles");
 	else if (below(zeta, WHISKER_W03_LIGHT))
 		whisker_warn(w, WHISKER_W03, 0, "zeta = %.3g < 1e-3: settling takes very long (ts = %.4g s)", zeta, ts);
 }

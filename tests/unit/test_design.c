@@ -197,7 +197,7 @@ int main(void)
 		whisker_param_set(&d, (size_t)whisker_param_lookup("wetted-length"), 0.12, WHISKER_SRC_USER);
 		if (solve_ok(&d, &t, &s, "tapered, partly wet fr->L (bracketed)"))
 			ok(s.value > 0.12, "bracketed L = %.6g m", s.value);
-		whisker_target_init(&t, WHISKER_TARGET_UMAX, 5, WHISKER_SOLVE_LENGTH);
+		whisker_target_init(&t, WHISKER_TARGET_UMAX, 11, WHISKER_SOLVE_LENGTH);
 		if (solve_ok(&d, &t, &s, "partly wet umax->L (bracketed)"))
 			ok(s.value >= 0.12, "bracketed L = %.6g m >= wetted-length", s.value);
 		/* a faster umax needs a shaft shorter than its wetted part */
