@@ -137,9 +137,9 @@ whisker_status whisker_materials_read(const char *path, whisker_material **out,
 
 /* ------------------------------------------------------------------ */
 
-static void set_user(whisker_design *d, const char *name, double v)
+static void set_user(whisker_design *d, size_t id, double v)
 {
-	whisker_param_set(d, (size_t)whisker_param_lookup(name), v, WHISKER_SRC_USER);
+	whisker_param_set(d, id, v, WHISKER_SRC_USER);
 }
 
 static int cmp_rows(const void *a, const void *b)
@@ -201,22 +201,24 @@ whisker_status whisker_materials_rank(const whisker_design *base,
 			continue;
 		}
 		/* eq 5 with the base's n: modulus (and viscosity) rule k1 (and b1) */
-		set_user(&d, "modulus", m->E1);
-		set_user(&d, "k1", NAN);
+		set_user(&d, WHISKER_P_MODULUS, m->E1);
+		set_user(&d, WHISKER_P_K1, NAN);
 		if (isfinite(m->mu1)) {
-			set_user(&d, "viscosity", m->mu1);
-			set_user(&d, "b1", NAN);
+			set_user(&d, WHISKER_P_VISCOSITY, m->mu1);
+			set_user(&d, WHISKER_P_B1, NAN);
 		} else {
 			/* fixed damping: the base's b1, said so */
-			set_user(&d, "b1", pb.b1);
-			set_user(&d, "viscosity", NAN);  /* no stale mu1/E1 in W08 */
+			set_user(&d, WHISKER_P_B1, pb.b1);
+			set_user(&d, WHISKER_P_VISCOSITY, NAN);  /* no stale mu1/E1 in W08 */
 			r->damping_from_base = 1;
 			snprintf(r->note, sizeof r->note,
 			         "viscosity unknown: the base design's b1 = %.4g N m s/rad kept (fixed damping)", pb.b1);
 		}
 		if (whisker_predict(&d, &r->pred, &e) != WHISKER_OK) {
+			char why[1200];
+			whisker_error_format(&e, why, sizeof why);  /* "modulus: ..." */
 			r->status = WHISKER_RANK_FAILED;
-			snprintf(r->note, sizeof r->note, "not ranked: %.200s", e.msg);
+			snprintf(r->note, sizeof r->note, "not ranked: %.200s", why);
 			continue;
 		}
 		r->status = WHISKER_RANK_OK;
