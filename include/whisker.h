@@ -385,12 +385,17 @@ typedef struct {
 } whisker_prediction;
 
 /* Lumped K, B, J (MODEL.md eq 1, 5 and section 4).  Needs k1 (or E1 and n)
- * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing. */
+ * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing.  A
+ * parameter out of its domain (whisker_design_check) or a result out of
+ * the double range is WHISKER_EUSAGE with a parameter message
+ * (whisker_fail_param) naming the input. */
 whisker_status whisker_lumped(const whisker_design *dsg, double *K, double *B,
                               double *J, whisker_error *err);
 /* J from geometry (section 4), ignoring dsg->J. */
 double whisker_inertia_geometry(const whisker_design *dsg);
-/* Full prediction with warnings. */
+/* Full prediction with warnings; refuses like whisker_lumped, and when
+ * any output defined for the design is not finite.  k1 and b1 are
+ * reported as used (a given k1 exactly as given). */
 whisker_status whisker_predict(const whisker_design *dsg,
                                whisker_prediction *p, whisker_error *err);
 /* The same with warning codes only (p->warn.text left unset): for batches,
@@ -613,7 +618,10 @@ whisker_status whisker_materials_rank(const whisker_design *base,
  * default 1e-5.  p (may be NULL) receives the central prediction;
  * u_out[j] is NAN where output j is undefined at x or at a perturbed
  * point.  unused (may be NULL, param_count entries) is set to 1 for an
- * input with u > 0 that changed no output (e.g. k1 while modulus rules). */
+ * input with u > 0 that changed no output (e.g. k1 while modulus rules).
+ * WHISKER_EUSAGE with a parameter message on "u-NAME" when u is negative,
+ * when the step reaches beyond a non-zero value (u > |x|/step_rel: too
+ * large for a first-order result) or when a variance overflows. */
 whisker_status whisker_gum(const whisker_design *dsg, const double *u,
                            double step_rel, whisker_prediction *p,
                            double *u_out, unsigned char *unused,

@@ -220,9 +220,14 @@ whisker_status whisker_gum(const whisker_design *dsg, const double *u,
 			}
 			if (dy != 0)
 				changed = 1;
-			/* GUM eq 10, as (c_i u_i)^2: dy dy u u would underflow
-			 * to 0 for a tiny sensitivity and a huge u */
-			var[j] += (dy * u[i]) * (dy * u[i]);
+			/* GUM eq 10; where dy^2 underflows (a tiny sensitivity
+			 * with a huge u) the term is formed as (c_i u_i)^2 */
+			{
+				double term = dy * dy * u[i] * u[i];
+				if (term == 0 && dy != 0)
+					term = (dy * u[i]) * (dy * u[i]);
+				var[j] += term;
+			}
 			if (!isfinite(var[j])) {
 				char nm[80];
 				free(y0);
