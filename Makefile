@@ -52,7 +52,7 @@ $(B)/obj/lib/%.o: src/lib/%.c include/whisker.h $(wildcard include/*.h src/lib/*
 # the presets come from the shipped data/modules.csv (single source)
 $(B)/gen/presets.inc: data/modules.csv tools/gen-presets.awk
 	@mkdir -p $(@D)
-	awk -f tools/gen-presets.awk data/modules.csv > $@
+	awk -f tools/gen-presets.awk data/modules.csv > $@.tmp && mv $@.tmp $@
 $(B)/obj/lib/params.o: $(B)/gen/presets.inc
 $(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h
 	@mkdir -p $(@D)
