@@ -3,6 +3,7 @@
  * and the presets of data/modules.csv (Table I, readings A and B). */
 #include "whisker.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
@@ -158,15 +159,28 @@ whisker_status whisker_param_check(size_t id, double v, whisker_error *err)
 	return whisker_fail_param(err, WHISKER_EUSAGE, p->name, "%s, got %s", need, got);
 }
 
+/* the domain test alone, without a message (the hot path of sweeps) */
+static int in_domain(const whisker_param_info *p, double v)
+{
+	if (isnan(v))
+		return p->optional;
+	switch (p->domain) {
+	case WHISKER_DOM_FINITE: return isfinite(v);
+	case WHISKER_DOM_POSITIVE: return v > 0 && v <= DBL_MAX;
+	case WHISKER_DOM_NONNEG: return v >= 0 && v <= DBL_MAX;
+	case WHISKER_DOM_FRACTION: return v > 0 && v < 1;
+	}
+	return 0;
+}
+
 whisker_status whisker_design_check(const whisker_design *dsg, whisker_error *err)
 {
 	for (size_t id = 0; id < NPARAM; id++) {
-		double v = whisker_param_value(dsg, id), lim;
-		whisker_status st = whisker_param_check(id, v, err);
+		double v = *(const double *)((const char *)dsg + params[id].offset), lim;
 		int b = params[id].at_most;
 
-		if (st != WHISKER_OK)
-			return st;
+		if (!in_domain(&params[id], v))
+			return whisker_param_check(id, v, err);
 		if (b < 0 || isnan(v))
 			continue;
 		lim = whisker_param_value(dsg, (size_t)b);
