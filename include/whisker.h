@@ -338,6 +338,35 @@ const char *whisker_preset_help(size_t i);
 /* The default whisker diameter of MODEL.md section 0 item 2. */
 double whisker_default_diameter(void);
 
+/* Design rows of a CSV file (batch input): columns named by parameter
+ * (units in headers converted), u_NAME uncertainty columns, preset and
+ * medium columns. */
+#define WHISKER_MAX_PARAMS 64
+typedef struct {
+	long param_col[WHISKER_MAX_PARAMS]; /* column of parameter id, -1    */
+	long u_col[WHISKER_MAX_PARAMS];     /* column of u_NAME, -1          */
+	long preset_col, medium_col;
+	size_t known;           /* parameter, preset and medium columns found */
+	int has_u;
+	whisker_design base;    /* a row's design without a preset cell       */
+	const double *u_base;   /* uncertainties without a u_ cell (NULL: 0)  */
+	/* the design of a row whose preset cell says preset (the caller's
+	 * options applied on top); remembered for the next rows */
+	whisker_status (*preset_base)(void *ctx, const char *preset,
+	                              whisker_design *d, whisker_error *err);
+	void *ctx;
+	whisker_design row_base;
+	char row_preset[64];
+} whisker_design_map;
+/* Map the columns of csv's header (the callbacks and base stay). */
+whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
+                                         whisker_error *err);
+/* The design (and, when u != NULL, the uncertainties by parameter id) of
+ * the current row.  Bad cells: WHISKER_EDATA with file, line, column. */
+whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
+                                      whisker_design *d, double *u,
+                                      whisker_error *err);
+
 /* ------------------------------------------------------------------ */
 /* Predictions (MODEL.md sections 2, 4, 6, 7)                          */
 /* ------------------------------------------------------------------ */
@@ -583,6 +612,10 @@ void whisker_materials_free(whisker_material *m);
 /* Default location of the shipped library: $WHISKER_MATERIALS if set, else
  * the compiled-in data directory (WHISKER_DATADIR "/materials.csv"). */
 const char *whisker_materials_default_path(void);
+/* The library a program should read: $WHISKER_MATERIALS, the installed
+ * file, or data/materials.csv beside a program run from the build tree
+ * (buf holds that path). */
+const char *whisker_materials_locate(char *buf, size_t size);
 
 typedef enum {
 	WHISKER_RANK_OK = 0,      /* ranked                                   */

@@ -11,7 +11,7 @@
 #include <strings.h>
 #include <unistd.h>
 
-#define MAX_PARAMS 64
+#define MAX_PARAMS WHISKER_MAX_PARAMS
 #define MAX_OUT 64
 #define MAX_TARGETS 20
 
@@ -39,12 +39,10 @@ typedef struct {
 	const whisker_column *pcols;
 	const cli_layout *L;
 	/* batch: the columns of the input */
-	long param_col[MAX_PARAMS], u_col[MAX_PARAMS];
-	long target_col, value2_col, preset_col, medium_col;
+	whisker_design_map map;
+	long target_col, value2_col;
 	int b_target, b_unc;
 	whisker_target b_tgt;    /* kind and options; value from column */
-	whisker_design row_base; /* the design of the last row preset seen */
-	char row_preset[64];
 } options;
 
 enum {
@@ -459,62 +457,36 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
                                    whisker_error *err)
 {
 	options *o = ctx;
-	size_t nc = whisker_csv_ncols(csv);
-	int known = 0;
+	size_t nc = whisker_csv_ncols(csv), known;
 	const char *path = whisker_csv_path(csv);
-	whisker_status st;
+	whisker_status st = whisker_design_map_header(&o->map, csv, err);
 
-	o->preset_col = o->medium_col = o->target_col = o->value2_col = -1;
-	o->b_unc = 0;
-	for (size_t id = 0; id < MAX_PARAMS; id++)
-		o->param_col[id] = o->u_col[id] = -1;
+	if (st)
+		return st;
+	known = o->map.known;
+	o->target_col = o->value2_col = -1;
 	for (size_t col = 0; col < nc; col++) {
-		const char *name = whisker_csv_colname(csv, col);
-		long id = whisker_param_lookup(name), ti;
-
-		if (id >= 0 && id < MAX_PARAMS) {
-			if (o->param_col[id] >= 0)
-				return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), NULL,
-				                    "two columns for parameter %s: \"%s\" and \"%s\"",
-				                    whisker_param_get((size_t)id)->column,
-				                    whisker_csv_colraw(csv, (size_t)o->param_col[id]),
-				                    whisker_csv_colraw(csv, col));
-			if ((st = whisker_csv_set_unit(csv, col, whisker_param_get((size_t)id)->si_unit, err)))
-				return st;
-			o->param_col[id] = (long)col;
-			known++;
-		} else if (!strncasecmp(name, "u_", 2) && (id = whisker_param_lookup(name + 2)) >= 0 &&
-		           id < MAX_PARAMS) {
-			if ((st = whisker_csv_set_unit(csv, col, whisker_param_get((size_t)id)->si_unit, err)))
-				return st;
-			o->u_col[id] = (long)col;
-			o->b_unc = 1;
-		} else if ((ti = whisker_target_lookup(name)) >= 0) {
-			const whisker_target_info *t = whisker_target_get((size_t)ti);
-			if (t->kind == WHISKER_TARGET_RANGE)
-				return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), name,
-				                    "a speed-range target is an option only (--target-range UMIN:UMAX)");
-			if (t->is_value2) {
-				o->value2_col = (long)col;
-			} else {
-				if (o->target_col >= 0 || (o->has_target && o->target.kind != t->kind))
-					return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), name,
-					                    "only one target at a time");
-				o->target_col = (long)col;
-				whisker_target_init(&o->b_tgt, t->kind, NAN, o->solve);
-				o->b_tgt.damping = o->damping;
-				o->b_tgt.root = o->root;
-			}
-			if ((st = whisker_csv_set_unit(csv, col, t->si_unit, err)))
-				return st;
-			known++;
-		} else if (!strcasecmp(name, "preset")) {
-			o->preset_col = (long)col;
-			known++;
-		} else if (!strcasecmp(name, "medium")) {
-			o->medium_col = (long)col;
-			known++;
+		long ti = whisker_target_lookup(whisker_csv_colname(csv, col));
+		const whisker_target_info *t = ti >= 0 ? whisker_target_get((size_t)ti) : NULL;
+		if (!t)
+			continue;
+		if (t->kind == WHISKER_TARGET_RANGE)
+			return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), whisker_csv_colname(csv, col),
+			                    "a speed-range target is an option only (--target-range UMIN:UMAX)");
+		if (t->is_value2) {
+			o->value2_col = (long)col;
+		} else {
+			if (o->target_col >= 0 || (o->has_target && o->target.kind != t->kind))
+				return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), whisker_csv_colname(csv, col),
+				                    "only one target at a time");
+			o->target_col = (long)col;
+			whisker_target_init(&o->b_tgt, t->kind, NAN, o->solve);
+			o->b_tgt.damping = o->damping;
+			o->b_tgt.root = o->root;
 		}
+		if ((st = whisker_csv_set_unit(csv, col, t->si_unit, err)))
+			return st;
+		known++;
 	}
 	if (!known)
 		return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), NULL,
@@ -522,7 +494,7 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 	if (o->target_col < 0 && o->has_target)
 		o->b_tgt = o->target;
 	o->b_target = o->target_col >= 0 || o->has_target;
-	o->b_unc |= o->has_u;
+	o->b_unc = o->map.has_u || o->has_u;
 	if (o->b_target && o->b_tgt.kind == WHISKER_TARGET_SENS && o->value2_col < 0 &&
 	    !isfinite(o->ref_speed))
 		return whisker_fail(err, WHISKER_EDATA, path, header_line(csv), NULL,
@@ -536,65 +508,31 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 		return WHISKER_OK;
 	o->L = L;
 	return layout_result(o, L, o->b_target, o->b_unc,
-	                     o->param_col[whisker_param_lookup("speed")] >= 0 || cli_given(&o->c, "speed"),
-	                     o->param_col[whisker_param_lookup("frequency")] >= 0 || cli_given(&o->c, "frequency"));
+	                     o->map.param_col[whisker_param_lookup("speed")] >= 0 || cli_given(&o->c, "speed"),
+	                     o->map.param_col[whisker_param_lookup("frequency")] >= 0 || cli_given(&o->c, "frequency"));
 }
 
 /* The design, target and uncertainties of the current input row. */
 static whisker_status row_design(options *o, whisker_csv *csv, whisker_design *d,
                                  whisker_target *t, double *u, whisker_error *err)
 {
-	const char *preset = o->preset_col >= 0 ? whisker_csv_field(csv, (size_t)o->preset_col) : NULL;
-	whisker_status st;
+	whisker_status st = whisker_design_map_row(&o->map, csv, d, u, err);
 
-	if (!preset || !*preset) {
-		*d = o->base;
-	} else if (!strcmp(preset, o->row_preset)) {
-		*d = o->row_base;
-	} else {
-		whisker_design_defaults(d);
-		if ((st = cli_apply_design(&o->c, d, preset, err))) {
-			char msg[sizeof err->msg];
-			snprintf(msg, sizeof msg, "%s", err->msg);
-			return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
-			                    "preset", "%s", msg);
-		}
-		snprintf(o->row_preset, sizeof o->row_preset, "%s", preset);
-		o->row_base = *d;
-	}
-	if (o->medium_col >= 0) {
-		const char *m = whisker_csv_field(csv, (size_t)o->medium_col);
-		if (!strcasecmp(m, "water"))
-			whisker_medium_apply(d, WHISKER_WATER, WHISKER_SRC_ROW);
-		else if (!strcasecmp(m, "air"))
-			whisker_medium_apply(d, WHISKER_AIR, WHISKER_SRC_ROW);
-		else if (*m)
-			return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
-			                    "medium", "expected water or air: \"%s\"", m);
-	}
-	for (size_t id = 0; id < MAX_PARAMS && id < whisker_param_count(); id++) {
-		double v;
-		if (o->param_col[id] >= 0) {
-			if ((st = whisker_csv_number(csv, (size_t)o->param_col[id], &v, err)))
-				return st;
-			whisker_param_set(d, id, v, WHISKER_SRC_ROW);
-		}
-		u[id] = o->u[id];
-		if (o->u_col[id] >= 0) {
-			if ((st = whisker_csv_number(csv, (size_t)o->u_col[id], &u[id], err)))
-				return st;
-			if (u[id] < 0)
-				return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
-				                    whisker_csv_colraw(csv, (size_t)o->u_col[id]),
-				                    "an uncertainty must not be negative");
-		}
-	}
 	*t = o->b_tgt;
-	if (o->target_col >= 0 && (st = whisker_csv_number(csv, (size_t)o->target_col, &t->value, err)))
-		return st;
-	if (o->value2_col >= 0 && (st = whisker_csv_number(csv, (size_t)o->value2_col, &t->value2, err)))
-		return st;
-	return WHISKER_OK;
+	if (!st && o->target_col >= 0)
+		st = whisker_csv_number(csv, (size_t)o->target_col, &t->value, err);
+	if (!st && o->value2_col >= 0)
+		st = whisker_csv_number(csv, (size_t)o->value2_col, &t->value2, err);
+	return st;
+}
+
+/* A row's preset: the preset, then the options. */
+static whisker_status preset_base(void *ctx, const char *preset, whisker_design *d,
+                                  whisker_error *err)
+{
+	options *o = ctx;
+	whisker_design_defaults(d);
+	return cli_apply_design(&o->c, d, preset, err);
 }
 
 static whisker_status batch_row(void *ctx, whisker_csv *csv, whisker_writer *w,
@@ -624,35 +562,15 @@ static int run_batch(options *o, cli_layout *L)
 	whisker_design_defaults(&o->base);
 	if ((st = cli_apply_design(&o->c, &o->base, NULL, &err)))
 		return cli_fail(&o->c, st, &err);
+	o->map.base = o->base;
+	o->map.u_base = o->u;
+	o->map.preset_base = preset_base;
+	o->map.ctx = o;
 	return cli_run_batch(&o->c, L, &B, o);
 }
 
 /* ------------------------------------------------------------------ */
 /* Materials: rank the library for the target                          */
-
-/* The shipped library: $WHISKER_MATERIALS, the installed data directory,
- * or data/materials.csv beside a program run from the build tree. */
-static const char *materials_file(const options *o, char *buf, size_t size)
-{
-	const char *def = whisker_materials_default_path();
-	ssize_t n;
-
-	if (o->materials_path)
-		return o->materials_path;
-	if (getenv("WHISKER_MATERIALS") || access(def, R_OK) == 0)
-		return def;
-	n = readlink("/proc/self/exe", buf, size - 32);
-	if (n > 0) {
-		char *slash;
-		buf[n] = '\0';
-		if ((slash = strrchr(buf, '/'))) {
-			strcpy(slash, "/../../data/materials.csv");
-			if (access(buf, R_OK) == 0)
-				return buf;
-		}
-	}
-	return def;
-}
 
 static int run_materials(options *o)
 {
@@ -664,7 +582,8 @@ static int run_materials(options *o)
 	whisker_error err;
 	whisker_status st;
 	char pathbuf[4096];
-	const char *path = materials_file(o, pathbuf, sizeof pathbuf);
+	const char *path = o->materials_path ? o->materials_path :
+	                   whisker_materials_locate(pathbuf, sizeof pathbuf);
 	static const char *const names[] = {
 		"rank", "material", "modulus", "modulus_kind", "viscosity", "damping",
 		"value", "distance", "K", "fn", "fr", "zeta", "kstar", "umax", "warnings", "note"

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #ifndef WHISKER_DATADIR
 #define WHISKER_DATADIR "/usr/local/share/whisker"
@@ -17,6 +18,25 @@ const char *whisker_materials_default_path(void)
 {
 	const char *env = getenv("WHISKER_MATERIALS");
 	return (env && *env) ? env : WHISKER_DATADIR "/materials.csv";
+}
+
+const char *whisker_materials_locate(char *buf, size_t size)
+{
+	const char *def = whisker_materials_default_path();
+	ssize_t n;
+	char *slash;
+
+	if (getenv("WHISKER_MATERIALS") || access(def, R_OK) == 0 || size < 64)
+		return def;
+	/* a program run from the build tree: build/bin/../../data */
+	n = readlink("/proc/self/exe", buf, size - 32);
+	if (n <= 0)
+		return def;
+	buf[n] = '\0';
+	if (!(slash = strrchr(buf, '/')))
+		return def;
+	strcpy(slash, "/../../data/materials.csv");
+	return access(buf, R_OK) == 0 ? buf : def;
 }
 
 void whisker_materials_free(whisker_material *m)
