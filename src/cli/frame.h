@@ -92,6 +92,8 @@ enum { CLI_SLOT_INPUT = 0, CLI_SLOT_MAX = 8 };
 typedef struct {
 	whisker_column col;
 	char name[64];          /* storage for a built name ("u_fr")     */
+	char key[64];           /* the name --columns matches (input:
+	                         * the header name without its unit)    */
 	int slot;
 	size_t field;           /* CLI_SLOT_INPUT: the input field        */
 } cli_outcol;

@@ -74,6 +74,7 @@ whisker_status cli_layout_add_input(cli_layout *L, const whisker_csv *csv)
 			return nomem();
 		/* the raw header cell, unit and all, is echoed as it came */
 		snprintf(o->name, sizeof o->name, "%s", whisker_csv_colraw(csv, f));
+		snprintf(o->key, sizeof o->key, "%s", whisker_csv_colname(csv, f));
 		o->col = (whisker_column){ NULL, NULL, "input column", WHISKER_COL_TEXT, 0, 0, NULL };
 		o->slot = CLI_SLOT_INPUT;
 		o->field = f;
@@ -84,6 +85,12 @@ whisker_status cli_layout_add_input(cli_layout *L, const whisker_csv *csv)
 static const char *colname(const cli_outcol *o)
 {
 	return o->col.name ? o->col.name : o->name;
+}
+
+/* what --columns matches */
+static const char *colkey(const cli_outcol *o)
+{
+	return o->key[0] ? o->key : colname(o);
 }
 
 /* --columns a,b,c: indices of the named columns, in that order */
@@ -104,12 +111,12 @@ static whisker_status select_columns(cli *c, cli_layout *L, whisker_error *err)
 			tok++;
 		for (k = strlen(tok); k && tok[k - 1] == ' '; k--)
 			tok[k - 1] = '\0';
-		for (i = 0; i < L->n && strcasecmp(colname(&L->cols[i]), tok); i++)
+		for (i = 0; i < L->n && strcasecmp(colkey(&L->cols[i]), tok); i++)
 			;
 		if (i == L->n) {
 			const char *near = NULL, **names = malloc((L->n + 1) * sizeof *names);
 			for (size_t j = 0; names && j < L->n; j++)
-				names[j] = colname(&L->cols[j]);
+				names[j] = colkey(&L->cols[j]);
 			if (names)
 				near = cli_nearest(tok, names, L->n);
 			free(names);

@@ -190,6 +190,32 @@ static void row_texts(cli_row_fn row, void *ctx, uint64_t r, whisker_warnings *w
 		wt->mask = 0;
 }
 
+/* Before the first byte: every corner of the sweep's box (each sweep at
+ * its START and STOP) must compute, so that a range running out of a
+ * parameter's domain fails at once, and every shard agrees.  Returns the
+ * failing row + 1, or 0. */
+static uint64_t preflight(const cli *c, cli_row_fn row, void *ctx, whisker_error *err)
+{
+	int nd = c->nsweep > 12 ? 0 : c->nsweep;
+	uint64_t total = cli_sweep_rows(c);
+
+	for (uint64_t m = 0; m < (1ULL << nd) || (!nd && m < 2); m++) {
+		uint64_t r = 0;
+		whisker_warnings wo;
+		if (nd) {
+			for (int i = 0; i < nd; i++)
+				r = r * c->sw[i].count + (((m >> i) & 1) ? c->sw[i].count - 1 : 0);
+		} else {
+			r = m ? total - 1 : 0;
+		}
+		memset(&wo, 0, sizeof wo);
+		wo.notext = 1;
+		if (row(ctx, r, NULL, &wo, err) != WHISKER_OK)
+			return r + 1;
+	}
+	return 0;
+}
+
 int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *what)
 {
 	part *parts;
@@ -212,6 +238,13 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		jobs = c->strict ? jobs : 1;
 	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	whisker_error_clear(&err);
+	if ((lo = preflight(c, row, ctx, &err)) != 0) {
+		char msg[sizeof err.msg];
+		snprintf(msg, sizeof msg, "%s", err.msg);
+		whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what, (unsigned long long)lo, msg);
+		return cli_usage_fail(c, &err);
+	}
+	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	st = cli_layout_open(c, L, &err);
 	/* two sets of parts: one being formatted, one being written */
 	nparts = jobs > 1 ? 2 * jobs : 1;
