@@ -34,7 +34,8 @@ typedef enum {
 	WHISKER_ECANTCREAT,  /* cannot create output (exit 73)              */
 	WHISKER_EIO,         /* read or write error (exit 74)               */
 	WHISKER_ENOMEM,      /* out of memory (exit 71)                     */
-	WHISKER_EINTERNAL    /* bug or library failure (exit 70)            */
+	WHISKER_EINTERNAL,   /* bug or library failure (exit 70)            */
+	WHISKER_EUNAVAILABLE /* a needed program is missing, e.g. gnuplot (69) */
 } whisker_status;
 
 /* Where and what.  Empty strings / 0 mean "not applicable". */
@@ -51,7 +52,7 @@ typedef struct whisker_error {
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
-/* sysexits.h code for a status (0, 1, 64, 65, 66, 70, 71, 73, 74). */
+/* sysexits.h code for a status (0, 1, 64, 65, 66, 69, 70, 71, 73, 74). */
 int whisker_exit_code(whisker_status st);
 /* Clear an error record. */
 void whisker_error_clear(whisker_error *err);
@@ -212,6 +213,46 @@ whisker_status whisker_writer_close(whisker_writer *w, int commit,
                                     whisker_error *err);
 
 /* ------------------------------------------------------------------ */
+/* Output column tables                                                */
+/* ------------------------------------------------------------------ */
+
+/* One output column of a result struct: its name (header, JSON key), SI
+ * unit ("1" dimensionless, NULL for text), help line, and where its value
+ * lies in the struct.  A table of these drives a program's header, its
+ * row writer, the OUTPUT list of --help and the man-page check. */
+typedef enum {
+	WHISKER_COL_NUM = 0, /* double; non-finite: empty cell / null        */
+	WHISKER_COL_COUNT,   /* size_t                                       */
+	WHISKER_COL_INT,     /* int                                          */
+	WHISKER_COL_TEXT,    /* char array in the struct                     */
+	WHISKER_COL_STRP,    /* const char * (NULL: empty)                   */
+	WHISKER_COL_ENUM,    /* int index into names[]                       */
+	WHISKER_COL_WARN     /* whisker_warnings: "W01:severe;W07"            */
+} whisker_col_kind;
+
+typedef struct {
+	const char *name;
+	const char *unit;
+	const char *help;
+	whisker_col_kind kind;
+	size_t offset;
+	size_t when;               /* 1 + offset of an int flag that must be
+	                            * nonzero for a value (else empty); 0: always */
+	const char *const *names;  /* WHISKER_COL_ENUM: the value names       */
+} whisker_column;
+
+/* Write the cell of column c for the struct at rec. */
+void whisker_writer_column(whisker_writer *w, const whisker_column *c,
+                           const void *rec);
+/* The value of a numeric column (NUM, COUNT, INT; NAN otherwise or when
+ * its flag is off). */
+double whisker_column_value(const whisker_column *c, const void *rec);
+/* Header text of a column: "fn", or with units != 0 "fn[Hz]" (no unit
+ * for text and dimensionless columns; the CSV reader reads it back). */
+void whisker_column_header(const whisker_column *c, int units, char *buf,
+                           size_t size);
+
+/* ------------------------------------------------------------------ */
 /* Design parameters (MODEL.md sections 1, 4, 9)                       */
 /* ------------------------------------------------------------------ */
 
@@ -324,6 +365,35 @@ const char *whisker_preset_name(size_t i);
 const char *whisker_preset_help(size_t i);
 /* The default whisker diameter of MODEL.md section 0 item 2. */
 double whisker_default_diameter(void);
+
+/* Design rows of a CSV file (batch input): columns named by parameter
+ * (units in headers converted), u_NAME uncertainty columns, preset and
+ * medium columns. */
+#define WHISKER_MAX_PARAMS 64
+typedef struct {
+	long param_col[WHISKER_MAX_PARAMS]; /* column of parameter id, -1    */
+	long u_col[WHISKER_MAX_PARAMS];     /* column of u_NAME, -1          */
+	long preset_col, medium_col;
+	size_t known;           /* parameter, preset and medium columns found */
+	int has_u;
+	whisker_design base;    /* a row's design without a preset cell       */
+	const double *u_base;   /* uncertainties without a u_ cell (NULL: 0)  */
+	/* the design of a row whose preset cell says preset (the caller's
+	 * options applied on top); remembered for the next rows */
+	whisker_status (*preset_base)(void *ctx, const char *preset,
+	                              whisker_design *d, whisker_error *err);
+	void *ctx;
+	whisker_design row_base;
+	char row_preset[64];
+} whisker_design_map;
+/* Map the columns of csv's header (the callbacks and base stay). */
+whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
+                                         whisker_error *err);
+/* The design (and, when u != NULL, the uncertainties by parameter id) of
+ * the current row.  Bad cells: WHISKER_EDATA with file, line, column. */
+whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
+                                      whisker_design *d, double *u,
+                                      whisker_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (MODEL.md sections 2, 4, 6, 7)                          */
@@ -575,6 +645,10 @@ void whisker_materials_free(whisker_material *m);
 /* Default location of the shipped library: $WHISKER_MATERIALS if set, else
  * the compiled-in data directory (WHISKER_DATADIR "/materials.csv"). */
 const char *whisker_materials_default_path(void);
+/* The library a program should read: $WHISKER_MATERIALS, the installed
+ * file, or data/materials.csv beside a program run from the build tree
+ * (buf holds that path). */
+const char *whisker_materials_locate(char *buf, size_t size);
 
 typedef enum {
 	WHISKER_RANK_OK = 0,      /* ranked                                   */
@@ -850,6 +924,134 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   double u_J_geom, double b2ell2,
                                   whisker_module_fit *m, whisker_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Output columns of the results (see "Output column tables" above)    */
+/* ------------------------------------------------------------------ */
+
+/* The columns of whisker_rd_fit, whisker_scale_fit and
+ * whisker_module_fit, in output order; *n is set to the count. */
+const whisker_column *whisker_rd_columns(size_t *n);
+const whisker_column *whisker_scale_columns(size_t *n);
+const whisker_column *whisker_module_columns(size_t *n);
+/* The columns of whisker_prediction (the whisker_output_* table). */
+const whisker_column *whisker_prediction_columns(size_t *n);
+
+/* ------------------------------------------------------------------ */
+/* Lab-log reader: named columns in SI, with file lines               */
+/* ------------------------------------------------------------------ */
+
+/*
+ * A lab log (flow, force, scale, bench, tow, ring-down, voltage record) is
+ * a CSV file read with whisker_csv_*: columns are chosen by name, aliases
+ * or a 1-based index, header units are converted to SI, and every sample
+ * keeps its file line for messages.  Whole logs come as arrays
+ * (whisker_log_read); records too large to hold are streamed row by row in
+ * flat memory (whisker_log_open / whisker_log_next).
+ */
+
+/* whisker_log_col.flags */
+#define WHISKER_LOG_TEXT      1u /* keep the cell as text (or give it to parse) */
+#define WHISKER_LOG_EMPTY_NAN 2u /* an empty cell is NAN (absent), not an error */
+
+/* One wanted column. */
+typedef struct {
+	const char *name;            /* "t", "U", "load" (case-insensitive)      */
+	const char *const *aliases;  /* NULL-terminated other names: "time"; NULL */
+	const char *si_unit;         /* "s", "m/s", "V": header units converted;
+	                              * NULL: numbers as written (any unit)      */
+	int required;                /* 0: optional (column -1 when absent)      */
+	const char *override;        /* the user's choice, a name or a 1-based
+	                              * index ("3"), replacing name and aliases;
+	                              * NULL: none                               */
+	int group;                   /* 1-based index into opts->groups: at most
+	                              * one (or exactly one) column of a group  */
+	unsigned flags;              /* WHISKER_LOG_*                             */
+	/* A text cell to a value (e.g. "load" -> +1); NULL: plain text.  Fail
+	 * with whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "msg"): the
+	 * reader adds file, line and column.  Not called for empty cells. */
+	whisker_status (*parse)(const char *cell, double *value, whisker_error *err);
+} whisker_log_col;
+
+/* Columns that stand for one quantity (scale log: load, force or torque;
+ * ring-down: theta, x or v).  Two present is an error, none present is an
+ * error when required.  Messages: none (whole text) and many (text in
+ * which "%s", at most twice, stands for the two header names); NULL gives
+ * "two NAME columns ("a" and "b"): keep one" and "no NAME column:
+ * expected a, b or c". */
+typedef struct {
+	const char *name;
+	int required;
+	const char *none, *many;
+} whisker_log_group;
+
+/* Time-axis checks on the time column (opts.time). */
+typedef enum {
+	WHISKER_LOG_TIME_NONE = 0,
+	WHISKER_LOG_TIME_INCREASING,    /* strictly: a repeated timestamp fails */
+	WHISKER_LOG_TIME_NONDECREASING  /* repeats allowed, never backwards     */
+} whisker_log_time;
+
+typedef struct {
+	int skip_bad_rows;     /* an empty, non-numeric or unparsable used cell
+	                        * skips its row (counted in skipped) instead of
+	                        * failing; ragged rows and time-axis faults fail */
+	int allow_empty;       /* 0: no data row is an error "no data rows"      */
+	long time;             /* spec index of the time column, -1: none        */
+	whisker_log_time time_check;
+	const whisker_log_group *groups;
+	size_t ngroups;
+} whisker_log_opts;
+
+/* skip_bad_rows 0, allow_empty 0, time -1, no groups. */
+void whisker_log_defaults(whisker_log_opts *o);
+
+/* A log read whole (or, from a stream, its header and counts). */
+typedef struct whisker_log {
+	size_t n;              /* samples (rows kept)                              */
+	size_t ncols;          /* = the number of specs                            */
+	double **col;          /* col[j][i]: spec j, sample i, SI; NULL for an
+	                        * absent column or a text column without parse    */
+	char ***text;          /* text[j][i]: WHISKER_LOG_TEXT columns, else NULL */
+	long *line;            /* file line of each sample                         */
+	long *column;          /* 0-based file column of spec j, -1: absent        */
+	char **header;         /* header name of spec j's column, NULL: absent     */
+	size_t skipped;        /* rows skipped (skip_bad_rows)                     */
+	long header_line;
+	char path[256];        /* as given, "<stdin>" for NULL or "-"              */
+} whisker_log;
+
+/* Read path (NULL or "-": standard input) into out (zeroed first, freed on
+ * failure).  Statuses: WHISKER_ENOINPUT, WHISKER_EDATA (file:line, column:
+ * missing or ambiguous column, wrong unit, bad cell, time axis, no data
+ * rows), WHISKER_EIO, WHISKER_ENOMEM; WHISKER_EUSAGE for a bad override. */
+whisker_status whisker_log_read(const char *path, const whisker_log_col *cols,
+                                size_t ncols, const whisker_log_opts *o,
+                                whisker_log *out, whisker_error *err);
+void whisker_log_free(whisker_log *log);
+
+/* A library error about sample i (err->line = i, 1-based) or about the
+ * whole record (err->line = 0), with no file set: give it the log's path
+ * and the sample's file line (or the header line).  Returns st. */
+whisker_status whisker_log_locate(const whisker_log *log, whisker_status st,
+                                  whisker_error *err);
+
+/* Streaming: one row at a time, memory independent of the length. */
+typedef struct whisker_log_stream whisker_log_stream;
+whisker_status whisker_log_open(whisker_log_stream **s, const char *path,
+                                const whisker_log_col *cols, size_t ncols,
+                                const whisker_log_opts *o, whisker_error *err);
+/* *got = 1 and values[j] for every spec j (SI; NAN for an absent column,
+ * an empty WHISKER_LOG_EMPTY_NAN cell, or plain text), or *got = 0 at the
+ * end.  Skipped rows are not returned. */
+whisker_status whisker_log_next(whisker_log_stream *s, int *got,
+                                double *values, whisker_error *err);
+/* The current row's text of spec j ("" when absent). */
+const char *whisker_log_text(const whisker_log_stream *s, size_t j);
+/* File line of the current row. */
+long whisker_log_line(const whisker_log_stream *s);
+/* Header facts (n counts the rows returned so far; no arrays). */
+const whisker_log *whisker_log_info(const whisker_log_stream *s);
+void whisker_log_close(whisker_log_stream *s);
 
 /* ------------------------------------------------------------------ */
 /* Parameter ids and domains; the membrane formulas of eq 5            */
