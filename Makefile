@@ -36,7 +36,7 @@ LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) -lpthread -lm
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(B)/obj/lib/%.o)
-CLI_COMMON := $(B)/obj/cli/common.o
+CLI_COMMON := $(B)/obj/cli/common.o $(B)/obj/cli/cleanup.o
 PROGS   := $(patsubst src/cli/%.c,%,$(filter-out src/cli/common.c,$(wildcard src/cli/whisker-*.c)))
 BINS    := $(PROGS:%=$(B)/bin/%)
 TEST_SRC := $(sort $(wildcard tests/unit/test_*.c))
@@ -54,7 +54,7 @@ $(B)/gen/presets.inc: data/modules.csv tools/gen-presets.awk
 	@mkdir -p $(@D)
 	awk -f tools/gen-presets.awk data/modules.csv > $@
 $(B)/obj/lib/params.o: $(B)/gen/presets.inc
-$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h
+$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/cleanup.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Isrc/cli $(CFLAGS) -c -o $@ $<
 $(B)/libwhisker.a: $(LIB_OBJ)

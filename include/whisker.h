@@ -68,7 +68,8 @@ void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* Parse the whole of s (surrounding ASCII spaces allowed) as a finite
  * decimal double.  Rejects empty, hex, inf, nan, trailing garbage and
- * overflow.  Returns 0 on success, -1 otherwise (out untouched). */
+ * overflow.  Returns 0 on success, -1 otherwise (out untouched; errno
+ * ERANGE when the number is well formed but too large for a double). */
 int whisker_parse_double(const char *s, double *out);
 int whisker_parse_double_n(const char *s, size_t len, double *out);
 
@@ -162,20 +163,27 @@ typedef enum {
 typedef struct whisker_writer whisker_writer;
 
 /* path NULL or "-": standard output; else a temporary file beside path,
- * renamed over it by whisker_writer_close(w, 1, ...).  precision as in
- * whisker_format_double. */
+ * renamed over it by whisker_writer_close(w, 1, ...).  Symbolic links are
+ * followed: the temporary file goes beside the final target, which is
+ * replaced and keeps its mode (and, where permitted, owner and group); an
+ * existing target that is not a regular file (device, FIFO, socket, or
+ * standard output under another name) is written in place.  precision as
+ * in whisker_format_double. */
 whisker_status whisker_writer_open(whisker_writer **out, const char *path,
                                    whisker_format fmt, int precision,
                                    whisker_error *err);
 /* Column names; csv/tsv print the header line, json keeps the keys. */
 whisker_status whisker_writer_header(whisker_writer *w, size_t n,
-                                     const char *const *names);
+                                     const char *const *names,
+                                     whisker_error *err);
 void whisker_writer_num(whisker_writer *w, double x); /* non-finite: empty/null */
 /* n numbers as n fields: the same output as n whisker_writer_num calls,
  * with one buffer reservation (the hot path of sweeps). */
 void whisker_writer_nums(whisker_writer *w, const double *x, size_t n);
 void whisker_writer_str(whisker_writer *w, const char *s);  /* text field */
-void whisker_writer_raw(whisker_writer *w, const char *s, size_t len); /* echoed input cell: json number if numeric */
+/* echoed input cell: json number if numeric; in json, bytes that are not
+ * UTF-8 become U+FFFD (as in every json string) */
+void whisker_writer_raw(whisker_writer *w, const char *s, size_t len);
 void whisker_writer_null(whisker_writer *w); /* empty cell / null */
 whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err);
 /* csv/tsv: take the column names of the next whisker_writer_header but
@@ -186,7 +194,7 @@ void whisker_writer_hide_header(whisker_writer *w);
  * empties it; whisker_writer_bytes appends such bytes to another writer.
  * Close a memory writer with whisker_writer_close(w, 0, NULL). */
 whisker_status whisker_writer_open_mem(whisker_writer **out, whisker_format fmt,
-                                       int precision);
+                                       int precision, whisker_error *err);
 const char *whisker_writer_mem(whisker_writer *w, size_t *len);
 void whisker_writer_mem_reset(whisker_writer *w);
 void whisker_writer_bytes(whisker_writer *w, const char *s, size_t len);
@@ -813,6 +821,35 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   const whisker_rd_fit *rd, double J_geom,
                                   double u_J_geom, double b2ell2,
                                   whisker_module_fit *m, whisker_error *err);
+
+
+/* ------------------------------------------------------------------ */
+/* Temporary files: removed when a fatal signal ends the program       */
+/* ------------------------------------------------------------------ */
+
+/* The library keeps a small table (8 entries) of the temporary files in
+ * use: the -o writers' and any a program registers (a plot being drawn).
+ * Each call below blocks SIGHUP, SIGINT, SIGPIPE and SIGTERM in the calling
+ * thread while it runs, so that no signal falls between creating a file
+ * and registering it.  Relative names stay relative: do not chdir while a
+ * temporary file is registered. */
+
+/* mkstemp(tmpl) and register the file; the descriptor, or -1 and errno
+ * (EMFILE: the table is full). */
+int whisker_temp_create(char *tmpl);
+/* Register a file made otherwise; 0, or -1 and errno. */
+int whisker_temp_register(const char *path);
+/* rename(tmp, path) and forget tmp; on failure tmp is unlinked: 0, or -1
+ * and the errno of rename. */
+int whisker_temp_commit(const char *tmp, const char *path);
+/* unlink(tmp) and forget it. */
+void whisker_temp_discard(const char *tmp);
+/* Forget path without touching the file. */
+void whisker_temp_forget(const char *path);
+/* Unlink every registered file this process made.  Async-signal-safe
+ * (atomic loads, getpid, unlink): for a fatal-signal handler, which then
+ * re-raises the signal. */
+void whisker_temp_cleanup(void);
 
 
 #ifdef __cplusplus

@@ -1,7 +1,9 @@
 /* common.c - the behaviour every whisker program shares (SPEC.md
  * "Conventions"), written once. */
 #include "common.h"
+#include "cleanup.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -14,6 +16,7 @@ void cli_init(cli *c, const char *prog)
 	c->prog = prog;
 	c->format = WHISKER_FMT_CSV;
 	c->medium = -1;
+	cli_cleanup_init();
 }
 
 static const struct option common_opts[] = {
@@ -131,7 +134,7 @@ int cli_option(cli *c, int opt, const char *arg)
 		return 1;
 	case CLI_OPT_VERSION:
 		cli_version(c);
-		exit(0);
+		exit(cli_exit_stdout(c));
 	case CLI_OPT_PRESET: {
 		whisker_design tmp;
 		whisker_error err;
@@ -228,6 +231,16 @@ void cli_version(const cli *c)
 	printf("%s (whisker toolkit) %s\n", c->prog, WHISKER_VERSION);
 }
 
+int cli_exit_stdout(const cli *c)
+{
+	errno = 0;
+	if (fflush(stdout) == 0 && !ferror(stdout))
+		return 0;
+	fprintf(stderr, "%s: write error on standard output: %s\n", c->prog,
+	        strerror(errno ? errno : EIO));
+	return whisker_exit_code(WHISKER_EIO);
+}
+
 int cli_fail(cli *c, whisker_status st, const whisker_error *err)
 {
 	char buf[1200];
@@ -270,7 +283,7 @@ whisker_status cli_open_output(cli *c, size_t n, const char *const *names,
 	}
 	if (c->hide_header)
 		whisker_writer_hide_header(c->w);
-	return whisker_writer_header(c->w, n, names);
+	return whisker_writer_header(c->w, n, names, err);
 }
 
 int cli_finish(cli *c, whisker_status st, const whisker_error *err)

@@ -59,6 +59,9 @@ double cli_quantity(const cli *c, const char *optname, const char *arg,
 void cli_help_common(FILE *f);
 void cli_help_params(FILE *f);
 void cli_version(const cli *c);
+/* Flush standard output and check it: 0, or 74 after one message line
+ * (the exit code of --help and --version: /dev/full is an error). */
+int cli_exit_stdout(const cli *c);
 
 /* "prog: message" on standard error, then exit(64) with a --help hint. */
 void cli_usage(const cli *c, const char *fmt, ...)

@@ -266,7 +266,7 @@ static void parse_options(int argc, char **argv, options *o)
 
 		if (opt == CLI_OPT_HELP) {
 			help();
-			exit(0);
+			exit(cli_exit_stdout(c));
 		}
 		if (opt == '?')
 			cli_usage(c, "unknown option %s", argv[optind - 1]);
@@ -1112,9 +1112,8 @@ static int run_sweep(options *o)
 		parts[k].L = &L;
 		if (jobs == 1)
 			parts[k].w = c->w;
-		else if (whisker_writer_open_mem(&parts[k].w, c->format, c->precision) != WHISKER_OK ||
-		         whisker_writer_header(parts[k].w, n, names) != WHISKER_OK)
-			st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		else if ((st = whisker_writer_open_mem(&parts[k].w, c->format, c->precision, &err)) == WHISKER_OK)
+			st = whisker_writer_header(parts[k].w, n, names, &err);
 	}
 	/* Rounds: thread k formats block k of a round into memory; while the
 	 * workers do a round the main thread writes the previous one out, in

@@ -91,7 +91,7 @@ static void parse_options(int argc, char **argv, options *o)
 	while ((opt = getopt_long(argc, argv, ":o:", opts, NULL)) != -1) {
 		if (opt == CLI_OPT_HELP) {
 			help();
-			exit(0);
+			exit(cli_exit_stdout(&o->c));
 		}
 		if (opt == '?')
 			cli_usage(&o->c, "unknown option %s", argv[optind - 1]);

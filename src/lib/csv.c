@@ -683,11 +683,15 @@ whisker_status whisker_csv_number(whisker_csv *c, size_t col, double *out,
 	if (len == 0)
 		return whisker_fail(err, WHISKER_EDATA, c->path, c->cur_line,
 		                    label(c, col, lb, sizeof lb), "empty cell");
+	errno = 0;
 	if (whisker_parse_double_n(f, len, &v) != 0) {
+		int range = errno == ERANGE;
+
 		clip(f, len, shown, sizeof shown);
 		return whisker_fail(err, WHISKER_EDATA, c->path, c->cur_line,
-		                    label(c, col, lb, sizeof lb),
-		                    "not a number: \"%s\"", shown);
+		                    label(c, col, lb, sizeof lb), "%s: \"%s\"",
+		                    range ? "number out of range" : "not a number",
+		                    shown);
 	}
 	v = v * c->scale[col] + c->offset[col];
 	if (!isfinite(v)) {

@@ -343,8 +343,8 @@ static whisker_status rd_refine(rd_prob *P, double *p, const whisker_rd_opts *o,
 	P->nobs = count_obs(P);
 	if (P->nobs <= (size_t)n + 2)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "free decay has %zu samples, too few to fit %d parameters",
-		                    P->nobs, n);
+		                    "free decay has %zu sample%s, too few to fit %d parameters",
+		                    P->nobs, P->nobs == 1 ? "" : "s", n);
 	/* Hinit: a Gauss-Newton matrix from a subsample, scaled, good enough
 	 * to whiten the first round (saves a pass over the full data) */
 	double F;
@@ -776,7 +776,8 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	memset(r, 0, sizeof *r);
 	if (n < 16)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "ring-down has %zu samples; at least 16 are needed", n);
+		                    "ring-down has %zu sample%s; at least 16 are needed",
+		                    n, n == 1 ? "" : "s");
 	for (size_t i = 0; i < n; i++) {
 		if (!isfinite(t[i]) || !isfinite(y[i]))
 			return whisker_fail(err, WHISKER_EDATA, NULL, (long)(i + 1), NULL,
@@ -1216,7 +1217,8 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		if (r->r2 < 0.99)
 			ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
 		if (oscillating && r->peaks < 5)
-			ADDW("%sonly %d ring-down peaks above the noise (< 5)", k ? "; " : "", r->peaks);
+			ADDW("%sonly %d ring-down peak%s above the noise (< 5)", k ? "; " : "",
+			     r->peaks, r->peaks == 1 ? "" : "s");
 		if (oscillating && r->fs < 20 * r->fd)
 			ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, 20 * r->fd);
 		if (k) {

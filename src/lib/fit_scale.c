@@ -99,7 +99,8 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 	memset(r, 0, sizeof *r);
 	if (n < 3)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "scale log has %zu rows; at least 3 are needed", n);
+		                    "scale log has %zu row%s; at least 3 are needed",
+		                    n, n == 1 ? "" : "s");
 	double fs = 0, amin = INFINITY, amax = -INFINITY;
 	for (size_t i = 0; i < n; i++) {
 		if (!isfinite(theta[i]) || !isfinite(T[i]))

@@ -43,7 +43,8 @@ static int is_digit(char c)
 }
 
 /* strtod on a NUL-terminated span already known to be a valid decimal;
- * overflow is an error, underflow (to subnormal or zero) is not. */
+ * overflow is an error (errno ERANGE), underflow (to subnormal or zero)
+ * is not. */
 static int parse_slow(const char *s, const char *end, double *out)
 {
 	char *stop;
@@ -54,7 +55,7 @@ static int parse_slow(const char *s, const char *end, double *out)
 	v = strtod(s, &stop);
 	if (stop != end || (errno == ERANGE && fabs(v) == HUGE_VAL) ||
 	    !isfinite(v)) {
-		errno = saved;
+		errno = stop == end ? ERANGE : saved;
 		return -1;
 	}
 	errno = saved;

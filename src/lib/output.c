@@ -2,6 +2,14 @@
  * output.c - csv, tsv and json-lines writers; atomic -o (SPEC.md
  * "Conventions": a failed run never leaves a truncated output).
  *
+ * -o writes through symbolic links: the temporary file goes beside the
+ * link's final target and is renamed over that target, so the link stays.
+ * A target that exists and is not a regular file (a device, a FIFO, a
+ * socket, standard output under another name) is written in place, with
+ * no temporary file.  A replaced file keeps its mode and, where permitted,
+ * its owner and group.  The temporary files live in a small table that a
+ * program's signal handler empties with whisker_temp_cleanup().
+ *
  * Rows are assembled in one large buffer and handed to stdio in blocks:
  * numbers are formatted straight into it and no field costs a malloc or a
  * stdio call, so a writer keeps up with millions of rows a second.  A write
@@ -14,7 +22,12 @@
 #include "whisker.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <math.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,7 +41,12 @@
 struct whisker_writer {
 	FILE *fp;             /* stdout, the temporary file or a device     */
 	char *path;           /* target as given; NULL for standard output  */
-	char *tmp;            /* temporary file beside path; NULL if none   */
+	char *target;         /* path with its symbolic links followed      */
+	char *tmp;            /* temporary file beside target; NULL if none */
+	int replace;          /* target exists: keep its mode and owner     */
+	mode_t old_mode;
+	uid_t old_uid;
+	gid_t old_gid;
 	whisker_format fmt;
 	int precision;
 	char *buf;            /* pending output                             */
@@ -56,6 +74,8 @@ struct last_num {
 
 static const char *target_name(const whisker_writer *w)
 {
+	if (w->mem)
+		return "rows in memory";
 	return w->path ? w->path : "standard output";
 }
 
@@ -183,16 +203,59 @@ static void put_tsv_text(whisker_writer *w, const char *s, size_t n)
 	put_bytes(w, run, (size_t)(end - run));
 }
 
+/* The length of the UTF-8 sequence at s (n > 0 bytes left): *ok set when
+ * it is well formed (RFC 3629: no overlong form, no surrogate, at most
+ * U+10FFFF); otherwise the length of its longest valid prefix, at least 1,
+ * which a reader replaces by one U+FFFD (Unicode's "maximal subpart"). */
+static size_t utf8_seq(const unsigned char *s, size_t n, int *ok)
+{
+	unsigned char c = s[0], lo = 0x80, hi = 0xBF;
+	size_t need, i;
+
+	*ok = 0;
+	if (c < 0x80) {
+		*ok = 1;
+		return 1;
+	}
+	if (c < 0xC2 || c > 0xF4)
+		return 1;
+	if (c < 0xE0) {
+		need = 1;
+	} else if (c < 0xF0) {
+		need = 2;
+		if (c == 0xE0)
+			lo = 0xA0;
+		else if (c == 0xED)
+			hi = 0x9F;
+	} else {
+		need = 3;
+		if (c == 0xF0)
+			lo = 0x90;
+		else if (c == 0xF4)
+			hi = 0x8F;
+	}
+	for (i = 1; i <= need; ++i) {
+		if (i >= n || s[i] < lo || s[i] > hi)
+			return i;
+		lo = 0x80;
+		hi = 0xBF;
+	}
+	*ok = 1;
+	return need + 1;
+}
+
 /* JSON string body (without the quotes) into out; returns its length.
- * out needs room for 6 * n bytes. */
+ * Bytes that are not UTF-8 become U+FFFD, as jq does, so that the output
+ * is always valid JSON.  out needs room for 6 * n bytes. */
 static size_t json_escape(char *out, const char *s, size_t n)
 {
 	static const char hex[] = "0123456789abcdef";
+	const unsigned char *u = (const unsigned char *)s;
 	char *o = out;
-	size_t i;
+	size_t i = 0;
 
-	for (i = 0; i < n; ++i) {
-		unsigned char c = (unsigned char)s[i];
+	while (i < n) {
+		unsigned char c = u[i];
 
 		if (c == '"' || c == '\\') {
 			*o++ = '\\';
@@ -211,32 +274,54 @@ static size_t json_escape(char *out, const char *s, size_t n)
 			o[4] = hex[c >> 4];
 			o[5] = hex[c & 15];
 			o += 6;
+		} else if (c >= 0x80) {
+			int ok;
+			size_t k = utf8_seq(u + i, n - i, &ok);
+
+			if (ok)
+				memcpy(o, s + i, k);
+			else
+				memcpy(o, "\xEF\xBF\xBD", 3);
+			o += ok ? k : 3;
+			i += k;
+			continue;
 		} else {
 			*o++ = (char)c;
 		}
+		i++;
 	}
 	return (size_t)(o - out);
 }
 
-static int json_needs_escape(unsigned char c)
-{
-	return c < 0x20 || c == '"' || c == '\\';
-}
-
 static void put_json_text(whisker_writer *w, const char *s, size_t n)
 {
-	const char *run = s, *end = s + n, *p;
+	const unsigned char *u = (const unsigned char *)s;
+	size_t run = 0, i = 0;
 
 	put_char(w, '"');
-	for (p = s; p < end; ++p) {
-		if (json_needs_escape((unsigned char)*p)) {
-			put_bytes(w, run, (size_t)(p - run));
-			reserve(w, 6);
-			w->len += json_escape(w->buf + w->len, p, 1);
-			run = p + 1;
+	while (i < n) {
+		unsigned char c = u[i];
+		size_t k = 1;
+		int ok = 1;
+
+		if (c >= 0x20 && c != '"' && c != '\\' && c < 0x80) {
+			i++;
+			continue;
 		}
+		if (c >= 0x80) {
+			k = utf8_seq(u + i, n - i, &ok);
+			if (ok) {
+				i += k;
+				continue;
+			}
+		}
+		put_bytes(w, s + run, i - run);
+		reserve(w, 6 * k);
+		w->len += json_escape(w->buf + w->len, s + i, k);
+		i += k;
+		run = i;
 	}
-	put_bytes(w, run, (size_t)(end - run));
+	put_bytes(w, s + run, n - run);
 	put_char(w, '"');
 }
 
@@ -423,6 +508,9 @@ static whisker_status report(const whisker_writer *w, whisker_error *err)
 		return whisker_fail(err, w->st, NULL, 0, NULL,
 		                    "%s: a row does not match the header's %zu "
 		                    "columns", target_name(w), w->ncols);
+	case WHISKER_ENOMEM:
+		return whisker_fail(err, w->st, NULL, 0, NULL,
+		                    "out of memory writing %s", target_name(w));
 	default:
 		return whisker_fail(err, w->st, NULL, 0, NULL, "%s: %s",
 		                    target_name(w), whisker_strerror(w->st));
@@ -430,7 +518,8 @@ static whisker_status report(const whisker_writer *w, whisker_error *err)
 }
 
 whisker_status whisker_writer_header(whisker_writer *w, size_t n,
-                                     const char *const *names)
+                                     const char *const *names,
+                                     whisker_error *err)
 {
 	size_t i, size = 0;
 	char *keys;
@@ -452,7 +541,9 @@ whisker_status whisker_writer_header(whisker_writer *w, size_t n,
 	if (!keys || !off) {
 		free(keys);
 		free(off);
-		return WHISKER_ENOMEM;
+		if (w->st == WHISKER_OK)
+			w->st = WHISKER_ENOMEM;
+		return report(w, err);
 	}
 	off[0] = 0;
 	for (i = 0; i < n; ++i) {
@@ -471,7 +562,7 @@ whisker_status whisker_writer_header(whisker_writer *w, size_t n,
 	w->key_off = off;
 	w->ncols = n;
 	w->last = calloc(n ? n : 1, sizeof *w->last); /* NULL: no cache, still correct */
-	return w->st;
+	return report(w, err);
 }
 
 whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err)
@@ -490,9 +581,164 @@ whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err)
 	return report(w, err);
 }
 
+/* ------------------------------------------------------------------ */
+/* Temporary files, removed by a program's fatal-signal handler         */
+
+/* A fixed table, so that the handler needs no lock and no malloc: a slot
+ * is claimed (BUSY), filled, then published (USED); the handler unlinks
+ * USED slots only, and only in the process that made them (a child
+ * between fork and exec shares the table but not the files' fate). */
+#define TEMP_SLOTS 8
+enum { SLOT_FREE, SLOT_BUSY, SLOT_USED };
+
+static struct {
+	atomic_int state;
+	pid_t pid;
+	char path[PATH_MAX];
+} temps[TEMP_SLOTS];
+
+/* The signals a program cleans up after (whisker-design(1), FILES). */
+static void block_fatal(sigset_t *old)
+{
+	sigset_t s;
+
+	sigemptyset(&s);
+	sigaddset(&s, SIGHUP);
+	sigaddset(&s, SIGINT);
+	sigaddset(&s, SIGPIPE);
+	sigaddset(&s, SIGTERM);
+	pthread_sigmask(SIG_BLOCK, &s, old);
+}
+
+static void unblock_fatal(const sigset_t *old)
+{
+	pthread_sigmask(SIG_SETMASK, old, NULL);
+}
+
+/* Claim a slot and copy path into it (published by the caller). */
+static int temp_claim(const char *path)
+{
+	size_t n = strlen(path);
+
+	if (n >= PATH_MAX) {
+		errno = ENAMETOOLONG;
+		return -1;
+	}
+	for (int i = 0; i < TEMP_SLOTS; i++) {
+		int expect = SLOT_FREE;
+
+		if (atomic_compare_exchange_strong(&temps[i].state, &expect,
+		                                   SLOT_BUSY)) {
+			memcpy(temps[i].path, path, n + 1);
+			temps[i].pid = getpid();
+			return i;
+		}
+	}
+	errno = EMFILE;
+	return -1;
+}
+
+static void temp_drop(const char *path)
+{
+	for (int i = 0; i < TEMP_SLOTS; i++)
+		if (atomic_load(&temps[i].state) == SLOT_USED &&
+		    strcmp(temps[i].path, path) == 0) {
+			atomic_store(&temps[i].state, SLOT_FREE);
+			return;
+		}
+}
+
+int whisker_temp_create(char *tmpl)
+{
+	sigset_t old;
+	int slot, fd = -1, e;
+
+	block_fatal(&old);
+	slot = temp_claim(tmpl);
+	if (slot >= 0) {
+		fd = mkstemp(tmpl);
+		if (fd >= 0) {
+			memcpy(temps[slot].path, tmpl, strlen(tmpl) + 1);
+			atomic_store(&temps[slot].state, SLOT_USED);
+		} else {
+			atomic_store(&temps[slot].state, SLOT_FREE);
+		}
+	}
+	e = errno;
+	unblock_fatal(&old);
+	errno = e;
+	return fd;
+}
+
+int whisker_temp_register(const char *path)
+{
+	sigset_t old;
+	int slot, e;
+
+	block_fatal(&old);
+	slot = temp_claim(path);
+	if (slot >= 0)
+		atomic_store(&temps[slot].state, SLOT_USED);
+	e = errno;
+	unblock_fatal(&old);
+	errno = e;
+	return slot < 0 ? -1 : 0;
+}
+
+int whisker_temp_commit(const char *tmp, const char *path)
+{
+	sigset_t old;
+	int rc, e;
+
+	block_fatal(&old);
+	rc = rename(tmp, path);
+	e = errno;
+	if (rc != 0)
+		unlink(tmp);
+	temp_drop(tmp);
+	unblock_fatal(&old);
+	errno = e;
+	return rc;
+}
+
+void whisker_temp_discard(const char *tmp)
+{
+	sigset_t old;
+	int e = errno;
+
+	block_fatal(&old);
+	unlink(tmp);
+	temp_drop(tmp);
+	unblock_fatal(&old);
+	errno = e;
+}
+
+void whisker_temp_forget(const char *path)
+{
+	sigset_t old;
+
+	block_fatal(&old);
+	temp_drop(path);
+	unblock_fatal(&old);
+}
+
+void whisker_temp_cleanup(void)
+{
+	pid_t me = getpid();
+
+	/* async-signal-safe: atomic loads, getpid and unlink only */
+	for (int i = 0; i < TEMP_SLOTS; i++)
+		if (atomic_load(&temps[i].state) == SLOT_USED && temps[i].pid == me)
+			unlink(temps[i].path);
+}
+
+/* ------------------------------------------------------------------ */
+/* Opening and closing a writer                                         */
+
 static void writer_free(whisker_writer *w)
 {
 	free(w->path);
+	free(w->target);
 	free(w->tmp);
 	free(w->buf);
 	free(w->keys);
@@ -519,17 +765,76 @@ static char *dup_str(const char *s)
 	return d;
 }
 
+/* The file that path's chain of symbolic links ends at (path itself when
+ * it is no link, or names nothing yet); a relative link is read from the
+ * link's own directory.  NULL and errno on failure (ELOOP past 40). */
+static char *follow_links(const char *path)
+{
+	char *cur = dup_str(path);
+
+	for (int hops = 0; cur; hops++) {
+		struct stat lsb;
+		size_t cap = PATH_MAX;
+		char *lnk, *next;
+		ssize_t n;
+
+		if (lstat(cur, &lsb) != 0 || !S_ISLNK(lsb.st_mode))
+			return cur;
+		if (hops == 40) {
+			free(cur);
+			errno = ELOOP;
+			return NULL;
+		}
+		if (!(lnk = malloc(cap)) ||
+		    (n = readlink(cur, lnk, cap - 1)) < 0) {
+			int e = errno;
+
+			free(lnk);
+			free(cur);
+			errno = e;
+			return NULL;
+		}
+		lnk[n] = '\0';
+		const char *slash = strrchr(cur, '/');
+		if (lnk[0] == '/' || !slash) {
+			next = lnk;
+		} else {
+			size_t dlen = (size_t)(slash - cur) + 1;
+
+			next = malloc(dlen + (size_t)n + 1);
+			if (next) {
+				memcpy(next, cur, dlen);
+				memcpy(next + dlen, lnk, (size_t)n + 1);
+			}
+			free(lnk);
+		}
+		free(cur);
+		cur = next;
+	}
+	errno = ENOMEM;
+	return NULL;
+}
+
 /* "<dir>/.<base>.XXXXXX" beside path, so that rename() stays on one file
- * system and is atomic. */
+ * system and is atomic.  A long base is cut (at a UTF-8 character
+ * boundary) so that the name stays within NAME_MAX. */
 static char *temp_template(const char *path)
 {
+#ifndef NAME_MAX
+#define NAME_MAX 255
+#endif
 	const char *slash = strrchr(path, '/');
 	size_t dlen = slash ? (size_t)(slash - path) + 1 : 0;
 	const char *base = path + dlen;
-	size_t blen = strlen(base);
-	char *t = malloc(dlen + blen + 9);
+	size_t blen = strlen(base), room = NAME_MAX - 8;
+	char *t;
 
-	if (!t)
+	if (blen > room) {
+		blen = room;
+		while (blen > 0 && ((unsigned char)base[blen] & 0xC0) == 0x80)
+			blen--;
+	}
+	if (!(t = malloc(dlen + blen + 9)))
 		return NULL;
 	memcpy(t, path, dlen);
 	t[dlen] = '.';
@@ -538,12 +843,23 @@ static char *temp_template(const char *path)
 	return t;
 }
 
+/* Write in place: a device, a FIFO, a socket, or a file reached through
+ * a link that cannot be followed by name (/proc/self/fd/N). */
+static whisker_status open_in_place(whisker_writer *w, whisker_writer **out,
+                                    whisker_error *err)
+{
+	if (!(w->fp = fopen(w->path, "w")))
+		return cant_create(w, w->path, errno, err);
+	*out = w;
+	return WHISKER_OK;
+}
+
 whisker_status whisker_writer_open(whisker_writer **out, const char *path,
                                    whisker_format fmt, int precision,
                                    whisker_error *err)
 {
 	whisker_writer *w;
-	struct stat sb;
+	struct stat sb, so, tb;
 	int fd, exists;
 
 	*out = NULL;
@@ -568,26 +884,47 @@ whisker_status whisker_writer_open(whisker_writer **out, const char *path,
 	if (!(w->path = dup_str(path)))
 		return cant_create(w, path, ENOMEM, err);
 	exists = stat(path, &sb) == 0;
+	if (!exists && errno != ENOENT)
+		return cant_create(w, path, errno, err);
 	if (exists && S_ISDIR(sb.st_mode))
 		return cant_create(w, path, EISDIR, err);
-	if (exists && !S_ISREG(sb.st_mode)) {
-		/* a device or a pipe (/dev/null, /dev/stdout): nothing to
-		 * replace atomically, and no temporary file may go beside it */
-		if (!(w->fp = fopen(path, "w")))
-			return cant_create(w, path, errno, err);
+	if (exists && fstat(STDOUT_FILENO, &so) == 0 &&
+	    so.st_dev == sb.st_dev && so.st_ino == sb.st_ino) {
+		/* standard output under another name (/dev/stdout, a link to
+		 * /proc/self/fd/1): write to it as to "-", so that a shell's
+		 * ">>" appends and nothing replaces the name */
+		w->fp = stdout;
 		*out = w;
 		return WHISKER_OK;
 	}
-	if (!(w->tmp = temp_template(path)))
+	if (exists && !S_ISREG(sb.st_mode))
+		return open_in_place(w, out, err);
+	if (!(w->target = follow_links(path)))
+		return cant_create(w, path, errno, err);
+	if (exists) {
+		/* a link the name does not lead back through (a deleted file
+		 * under /proc/self/fd): nothing to rename over */
+		if (stat(w->target, &tb) != 0 || tb.st_dev != sb.st_dev ||
+		    tb.st_ino != sb.st_ino)
+			return open_in_place(w, out, err);
+		/* rename() would replace a file we may not write */
+		if (faccessat(AT_FDCWD, w->target, W_OK, AT_EACCESS) != 0)
+			return cant_create(w, path, errno, err);
+		w->replace = 1;
+		w->old_mode = sb.st_mode & 07777;
+		w->old_uid = sb.st_uid;
+		w->old_gid = sb.st_gid;
+	}
+	if (!(w->tmp = temp_template(w->target)))
 		return cant_create(w, path, ENOMEM, err);
-	fd = mkstemp(w->tmp);
+	fd = whisker_temp_create(w->tmp);
 	if (fd < 0)
 		return cant_create(w, path, errno, err);
 	if (!(w->fp = fdopen(fd, "w"))) {
 		int e = errno;
 
 		close(fd);
-		unlink(w->tmp);
+		whisker_temp_discard(w->tmp);
 		return cant_create(w, path, e, err);
 	}
 	*out = w;
@@ -600,6 +937,32 @@ static void note_errno(whisker_writer *w, whisker_status st)
 		w->st = st;
 		w->err_no = errno ? errno : EIO;
 	}
+}
+
+/* The mode (and owner) the file at the target will have: the replaced
+ * file's, or a new file's. */
+static void set_mode(whisker_writer *w)
+{
+	int fd = fileno(w->fp);
+	mode_t mode;
+
+	if (w->replace) {
+		mode = w->old_mode;
+		/* chown first: it clears the set-id bits that chmod then
+		 * restores; a file we may not give away keeps them off */
+		if ((w->old_uid != geteuid() || w->old_gid != getegid()) &&
+		    fchown(fd, w->old_uid, w->old_gid) != 0 &&
+		    fchown(fd, (uid_t)-1, w->old_gid) != 0)
+			mode &= ~(mode_t)(S_ISUID | S_ISGID);
+	} else {
+		mode_t mask = umask(0);
+
+		umask(mask);
+		mode = 0666 & ~mask;
+	}
+	/* mkstemp made it 0600 */
+	if (fchmod(fd, mode) != 0)
+		note_errno(w, WHISKER_EIO);
 }
 
 whisker_status whisker_writer_close(whisker_writer *w, int commit,
@@ -642,15 +1005,11 @@ whisker_status whisker_writer_close(whisker_writer *w, int commit,
 		return commit ? st : WHISKER_OK;
 	}
 	if (commit && w->st == WHISKER_OK) {
-		mode_t mask = umask(0);
-
-		umask(mask);
 		errno = 0;
 		if (fflush(w->fp) != 0 || ferror(w->fp))
 			note_errno(w, WHISKER_EIO);
-		/* mkstemp made it 0600; give it the mode a new file gets */
-		else if (fchmod(fileno(w->fp), 0666 & ~mask) != 0)
-			note_errno(w, WHISKER_EIO);
+		else
+			set_mode(w);
 		/* no fsync: the rename already keeps readers from ever
 		 * seeing a partial file; crash durability is not promised */
 	}
@@ -658,17 +1017,14 @@ whisker_status whisker_writer_close(whisker_writer *w, int commit,
 	if (fclose(w->fp) != 0)
 		note_errno(w, WHISKER_EIO);
 	if (!commit || w->st != WHISKER_OK) {
-		unlink(w->tmp);
+		whisker_temp_discard(w->tmp);
 		st = commit ? report(w, err) : WHISKER_OK;
 		writer_free(w);
 		return st;
 	}
-	if (rename(w->tmp, w->path) != 0) {
-		int e = errno;
-
-		unlink(w->tmp);
+	if (whisker_temp_commit(w->tmp, w->target) != 0) {
 		st = whisker_fail(err, WHISKER_ECANTCREAT, NULL, 0, NULL,
-		                  "cannot create %s: %s", w->path, strerror(e));
+		                  "cannot create %s: %s", w->path, strerror(errno));
 		writer_free(w);
 		return st;
 	}
@@ -680,14 +1036,15 @@ whisker_status whisker_writer_close(whisker_writer *w, int commit,
 /* Memory writers (rows formatted by worker threads) and hidden headers */
 
 whisker_status whisker_writer_open_mem(whisker_writer **out, whisker_format fmt,
-                                       int precision)
+                                       int precision, whisker_error *err)
 {
 	whisker_writer *w = calloc(1, sizeof *w);
 
 	*out = NULL;
 	if (!w || !(w->buf = malloc(BUF_SIZE))) {
 		free(w);
-		return WHISKER_ENOMEM;
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL,
+		                    "out of memory");
 	}
 	w->fmt = fmt;
 	w->precision = precision;

@@ -86,7 +86,7 @@ static whisker_status write_table(const char *path, whisker_format fmt,
 	st = whisker_writer_open(&w, path, fmt, 0, err);
 	if (st != WHISKER_OK)
 		return st;
-	whisker_writer_header(w, 4, names);
+	whisker_writer_header(w, 4, names, NULL);
 
 	whisker_writer_str(w, "a,b");
 	whisker_writer_num(w, 3.6000324);
@@ -193,7 +193,7 @@ static void test_precision(void)
 	in_dir(path, sizeof path, "p.json");
 	st = whisker_writer_open(&w, path, WHISKER_FMT_JSON, 3, NULL);
 	if (st == WHISKER_OK) {
-		whisker_writer_header(w, 4, names);
+		whisker_writer_header(w, 4, names, NULL);
 		whisker_writer_num(w, 3.6000324);
 		whisker_writer_num(w, 1.23456e-7);
 		whisker_writer_raw(w, "3.6000324", 9); /* echo: every digit */
@@ -222,7 +222,7 @@ static void test_mismatch(void)
 	in_dir(path, sizeof path, "m.csv");
 	st = whisker_writer_open(&w, path, WHISKER_FMT_CSV, 0, &err);
 	if (st == WHISKER_OK) {
-		whisker_writer_header(w, 2, names);
+		whisker_writer_header(w, 2, names, NULL);
 		whisker_writer_num(w, 1);
 		st = whisker_writer_endrow(w, &err);
 		st2 = whisker_writer_close(w, 1, NULL);
@@ -460,7 +460,7 @@ static void test_large(void)
 		free(big);
 		return;
 	}
-	whisker_writer_header(w, 3, names);
+	whisker_writer_header(w, 3, names, NULL);
 	want = strlen("i,x,s\n");
 	for (r = 0; r < 200000 && row == WHISKER_OK; ++r) {
 		whisker_writer_num(w, (double)r);
@@ -499,10 +499,10 @@ static void test_repeats(void)
 	in_dir(path, sizeof path, "r.csv");
 	n += (size_t)snprintf(want + n, sizeof want - n, "x,y\n");
 	st = whisker_writer_open(&w, path, WHISKER_FMT_CSV, 0, NULL);
-	whisker_writer_open_mem(&m, WHISKER_FMT_CSV, 0);
-	whisker_writer_header(m, 2, names);
+	whisker_writer_open_mem(&m, WHISKER_FMT_CSV, 0, NULL);
+	whisker_writer_header(m, 2, names, NULL);
 	if (st == WHISKER_OK) {
-		whisker_writer_header(w, 2, names);
+		whisker_writer_header(w, 2, names, NULL);
 		for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++) {
 			double y = i % 3 ? 2.5 : NAN;
 			whisker_writer_num(w, xs[i]);
@@ -528,10 +528,10 @@ static void test_repeats(void)
 			whisker_writer *a, *b;
 			const char *ta, *tb;
 			size_t la, lb;
-			whisker_writer_open_mem(&a, fmt ? WHISKER_FMT_TSV : WHISKER_FMT_CSV, prec);
-			whisker_writer_open_mem(&b, fmt ? WHISKER_FMT_TSV : WHISKER_FMT_CSV, prec);
-			whisker_writer_header(a, 2, names);
-			whisker_writer_header(b, 2, names);
+			whisker_writer_open_mem(&a, fmt ? WHISKER_FMT_TSV : WHISKER_FMT_CSV, prec, NULL);
+			whisker_writer_open_mem(&b, fmt ? WHISKER_FMT_TSV : WHISKER_FMT_CSV, prec, NULL);
+			whisker_writer_header(a, 2, names, NULL);
+			whisker_writer_header(b, 2, names, NULL);
 			for (size_t i = 0; i + 1 < sizeof xs / sizeof xs[0]; i++) {
 				double pair[2] = { xs[i], i % 3 ? xs[i + 1] : NAN };
 				whisker_writer_num(a, pair[0]);
@@ -549,6 +549,317 @@ static void test_repeats(void)
 		}
 	free(got);
 	unlink(path);
+}
+
+/* json strings: control characters escaped, bytes that are not UTF-8
+ * replaced by U+FFFD, one per maximal subpart (Unicode 15, section 3.9,
+ * table 3-7 and "U+FFFD substitution of maximal subparts"). */
+static void test_json_utf8(void)
+{
+	static const struct {
+		const char *in, *want, *what;
+	} cases[] = {
+		{ "caf\xC3\xA9", "caf\xC3\xA9", "2-byte character kept" },
+		{ "\xE2\x82\xAC", "\xE2\x82\xAC", "3-byte character kept" },
+		{ "\xF0\x9F\x98\x80", "\xF0\x9F\x98\x80", "4-byte character kept" },
+		{ "\xEF\xBF\xBF", "\xEF\xBF\xBF", "U+FFFF is well formed" },
+		{ "\xF4\x8F\xBF\xBF", "\xF4\x8F\xBF\xBF", "U+10FFFF kept" },
+		{ "a\xFF" "b", "a\xEF\xBF\xBD" "b", "0xFF replaced" },
+		{ "\x80", "\xEF\xBF\xBD", "lone continuation byte" },
+		{ "\xC0\x80", "\xEF\xBF\xBD\xEF\xBF\xBD", "overlong NUL: two" },
+		{ "\xE0\x80\x80", "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD", "overlong 3-byte: three" },
+		{ "\xED\xA0\x80", "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD", "surrogate U+D800: three" },
+		{ "\xF4\x90\x80\x80", "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD", "above U+10FFFF: four" },
+		{ "x\xE2\x82", "x\xEF\xBF\xBD", "truncated at the end: one" },
+		{ "\xE2\x82" "A", "\xEF\xBF\xBD" "A", "truncated before ASCII: one" },
+		{ "\xF0\x9F\x98" "\xC3\xA9", "\xEF\xBF\xBD\xC3\xA9", "truncated 4-byte then a character" },
+		{ "\xF5\x80", "\xEF\xBF\xBD\xEF\xBF\xBD", "0xF5 is never a lead byte" },
+		{ "q\"\\\x01\x1F\x7F", "q\\\"\\\\\\u0001\\u001f\x7F", "quote, backslash, controls; DEL kept" },
+	};
+	const char *names[] = { "k\xFF" };
+	char want[128];
+
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		for (int raw = 0; raw < 2; raw++) {
+			whisker_writer *w;
+			const char *got;
+			size_t len;
+
+			if (whisker_writer_open_mem(&w, WHISKER_FMT_JSON, 0, NULL) != WHISKER_OK) {
+				ok(0, "open_mem");
+				return;
+			}
+			whisker_writer_header(w, 1, names, NULL);
+			if (raw)
+				whisker_writer_raw(w, cases[i].in, strlen(cases[i].in));
+			else
+				whisker_writer_str(w, cases[i].in);
+			whisker_writer_endrow(w, NULL);
+			got = whisker_writer_mem(w, &len);
+			snprintf(want, sizeof want, "{\"k\xEF\xBF\xBD\":\"%s\"}\n", cases[i].want);
+			ok(len == strlen(want) && memcmp(got, want, len) == 0,
+			   "json %s: %s (and the key's 0xFF)", raw ? "raw cell" : "text", cases[i].what);
+			whisker_writer_close(w, 0, NULL);
+		}
+	}
+}
+
+/* Strictly valid UTF-8 (an independent check of a file name). */
+static int valid_utf8(const unsigned char *s)
+{
+	while (*s) {
+		int n = *s < 0x80 ? 0 : *s >= 0xC2 && *s < 0xE0 ? 1 :
+		        *s >= 0xE0 && *s < 0xF0 ? 2 : *s >= 0xF0 && *s < 0xF5 ? 3 : -1;
+		if (n < 0)
+			return 0;
+		for (int i = 1; i <= n; i++)
+			if ((s[i] & 0xC0) != 0x80)
+				return 0;
+		s += n + 1;
+	}
+	return 1;
+}
+
+/* The one entry of the test directory whose name starts with '.'. */
+static int hidden_entry(char *name, size_t size)
+{
+	DIR *d = opendir(dir);
+	struct dirent *e;
+	int n = 0;
+
+	if (!d)
+		return -1;
+	while ((e = readdir(d)))
+		if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+			snprintf(name, size, "%s", e->d_name);
+			n++;
+		}
+	closedir(d);
+	return n;
+}
+
+static whisker_status write_one(const char *path, const char *text, int commit)
+{
+	whisker_writer *w;
+	whisker_error err;
+	whisker_status st = whisker_writer_open(&w, path, WHISKER_FMT_CSV, 0, &err);
+
+	if (st != WHISKER_OK) {
+		printf("# %s\n", err.msg);
+		return st;
+	}
+	whisker_writer_str(w, text);
+	whisker_writer_endrow(w, NULL);
+	return whisker_writer_close(w, commit, &err);
+}
+
+/* -o writes through symbolic links and keeps what it replaces. */
+static void test_links(void)
+{
+	char real[512], link[512], sub[512], chain[512], path[600], name[300];
+	char *got;
+	struct stat sb;
+	mode_t old = umask(022);
+
+	/* link -> real: real is replaced, link stays a link */
+	in_dir(real, sizeof real, "real.csv");
+	in_dir(link, sizeof link, "link.csv");
+	spit(real, "OLD\n");
+	ok(symlink("real.csv", link) == 0, "symlink");
+	ok(write_one(link, "new", 1) == WHISKER_OK, "-o through a link");
+	got = slurp(real, NULL);
+	ok(got && strcmp(got, "new\n") == 0, "the link's target is written");
+	free(got);
+	ok(lstat(link, &sb) == 0 && S_ISLNK(sb.st_mode), "the link is still a link");
+	ok(count_entries() == 2, "no temporary left");
+
+	/* a relative chain into a subdirectory: chain -> sub/l2 -> ../real */
+	in_dir(sub, sizeof sub, "sub");
+	mkdir(sub, 0755);
+	snprintf(path, sizeof path, "%s/l2", sub);
+	in_dir(chain, sizeof chain, "chain.csv");
+	ok(symlink("../real.csv", path) == 0 && symlink("sub/l2", chain) == 0, "a chain of two links");
+	ok(write_one(chain, "chain", 1) == WHISKER_OK, "-o through a chain of relative links");
+	got = slurp(real, NULL);
+	ok(got && strcmp(got, "chain\n") == 0, "the end of the chain is written");
+	free(got);
+	ok(lstat(chain, &sb) == 0 && S_ISLNK(sb.st_mode) && lstat(path, &sb) == 0 &&
+	   S_ISLNK(sb.st_mode), "both links stay links");
+	unlink(path);
+	unlink(chain);
+	rmdir(sub);
+
+	/* a dangling link: its target is created */
+	unlink(real);
+	ok(write_one(link, "born", 1) == WHISKER_OK, "-o through a dangling link");
+	got = slurp(real, NULL);
+	ok(got && strcmp(got, "born\n") == 0 && lstat(link, &sb) == 0 && S_ISLNK(sb.st_mode),
+	   "the dangling link's target is created, the link stays");
+	free(got);
+
+	/* a loop: ELOOP, nothing created */
+	unlink(real);
+	ok(symlink("link.csv", real) == 0, "a loop of two links");
+	ok(write_one(link, "x", 1) == WHISKER_ECANTCREAT && count_entries() == 2,
+	   "a loop of links: ECANTCREAT, nothing created");
+	unlink(real);
+	unlink(link);
+
+	/* an existing file keeps its mode; a failed run keeps the file */
+	spit(real, "OLD\n");
+	chmod(real, 0600);
+	ok(write_one(real, "m", 1) == WHISKER_OK && stat(real, &sb) == 0 &&
+	   (sb.st_mode & 07777) == 0600, "a 0600 file stays 0600 (%o)", (unsigned)(sb.st_mode & 07777));
+	chmod(real, 0640);
+	ok(write_one(real, "m", 1) == WHISKER_OK && stat(real, &sb) == 0 &&
+	   (sb.st_mode & 07777) == 0640, "a 0640 file stays 0640 (%o)", (unsigned)(sb.st_mode & 07777));
+	if (geteuid() == 0) {
+		/* root gives the new file the old owner */
+		ok(chown(real, 65534, 65534) == 0 && write_one(real, "o", 1) == WHISKER_OK &&
+		   stat(real, &sb) == 0 && sb.st_uid == 65534 && sb.st_gid == 65534,
+		   "as root, the replaced file keeps its owner and group (%d:%d)",
+		   (int)sb.st_uid, (int)sb.st_gid);
+	} else {
+		ok(1, "owner not checked: not root");
+	}
+	unlink(real);
+
+	/* a 250-byte name: the temporary name is cut to stay within NAME_MAX */
+	for (int wide = 0; wide < 2; wide++) {
+		char base[260];
+		size_t n = 0;
+
+		while (n < 250 - 4) {
+			if (wide) {
+				base[n++] = (char)0xC3;
+				base[n++] = (char)0xA9;
+			} else {
+				base[n++] = 'a';
+			}
+		}
+		memcpy(base + n, ".csv", 5);
+		in_dir(path, sizeof path, base);
+		{
+			whisker_writer *w;
+			whisker_error err;
+			whisker_status st = whisker_writer_open(&w, path, WHISKER_FMT_CSV, 0, &err);
+			int nh = hidden_entry(name, sizeof name);
+
+			ok(st == WHISKER_OK && nh == 1 && strlen(name) <= 255 &&
+			   valid_utf8((const unsigned char *)name),
+			   "250-byte %s name: a temporary of %zu bytes, valid UTF-8",
+			   wide ? "two-byte-character" : "ASCII", nh == 1 ? strlen(name) : 0);
+			if (st == WHISKER_OK) {
+				whisker_writer_str(w, "long");
+				whisker_writer_endrow(w, NULL);
+				st = whisker_writer_close(w, 1, &err);
+			}
+			got = slurp(path, NULL);
+			ok(st == WHISKER_OK && got && strcmp(got, "long\n") == 0 && count_entries() == 1,
+			   "250-byte name written, no temporary left");
+			free(got);
+		}
+		unlink(path);
+	}
+
+	/* a character device and a FIFO are written in place */
+	ok(write_one("/dev/null", "x", 1) == WHISKER_OK && stat("/dev/null", &sb) == 0 &&
+	   S_ISCHR(sb.st_mode), "/dev/null: written in place, still a device");
+	in_dir(path, sizeof path, "fifo");
+	if (mkfifo(path, 0600) == 0) {
+		int fds[2];
+		pid_t pid = -1;
+
+		if (pipe(fds) == 0 && (pid = fork()) == 0) {
+			/* reader: copy the FIFO into the pipe */
+			char buf[64];
+			ssize_t k;
+			int fd = open(path, O_RDONLY);
+
+			close(fds[0]);
+			while (fd >= 0 && (k = read(fd, buf, sizeof buf)) > 0)
+				if (write(fds[1], buf, (size_t)k) != k)
+					break;
+			_exit(0);
+		} else if (pid > 0) {
+			char buf[64] = "";
+			ssize_t k = 0, r;
+			whisker_status st;
+
+			close(fds[1]);
+			st = write_one(path, "fifo", 1);
+			while ((r = read(fds[0], buf + k, sizeof buf - 1 - (size_t)k)) > 0)
+				k += r;
+			close(fds[0]);
+			waitpid(pid, NULL, 0);
+			ok(st == WHISKER_OK && strcmp(buf, "fifo\n") == 0 && lstat(path, &sb) == 0 &&
+			   S_ISFIFO(sb.st_mode) && count_entries() == 1,
+			   "a FIFO: written in place, still a FIFO, no temporary");
+		}
+		unlink(path);
+	} else {
+		ok(0, "mkfifo: %s", strerror(errno));
+	}
+	umask(old);
+}
+
+/* The table of temporary files that a signal handler empties. */
+static void test_temps(void)
+{
+	char t[8][600], path[600];
+	int fd, n = 0;
+	pid_t pid;
+	int status;
+
+	for (int i = 0; i < 8; i++) {
+		in_dir(t[i], sizeof t[i], ".tmp.XXXXXX");
+		fd = whisker_temp_create(t[i]);
+		if (fd >= 0) {
+			close(fd);
+			n++;
+		}
+	}
+	ok(n == 8 && count_entries() == 8, "eight temporary files created and registered");
+	in_dir(path, sizeof path, ".nine.XXXXXX");
+	errno = 0;
+	fd = whisker_temp_create(path);
+	ok(fd < 0 && errno == EMFILE && count_entries() == 8,
+	   "a ninth: -1, EMFILE, no file made");
+	/* a child (as between fork and exec) removes nothing of ours */
+	if ((pid = fork()) == 0) {
+		whisker_temp_cleanup();
+		_exit(0);
+	}
+	waitpid(pid, &status, 0);
+	ok(count_entries() == 8, "cleanup in a forked child leaves the parent's files");
+	whisker_temp_forget(t[0]);
+	in_dir(path, sizeof path, "committed");
+	ok(whisker_temp_commit(t[1], path) == 0 && access(path, F_OK) == 0,
+	   "commit renames into place");
+	whisker_temp_discard(t[2]);
+	ok(access(t[2], F_OK) != 0, "discard unlinks");
+	whisker_temp_cleanup();
+	ok(access(t[0], F_OK) == 0 && access(path, F_OK) == 0 && count_entries() == 2,
+	   "cleanup removes the registered files, not a forgotten or committed one");
+	for (int i = 3; i < 8; i++)
+		whisker_temp_forget(t[i]);
+	unlink(t[0]);
+	unlink(path);
+	ok(whisker_temp_commit(t[3], path) != 0 && errno == ENOENT,
+	   "commit of a missing file: -1, ENOENT");
+	/* the slots are free again */
+	in_dir(path, sizeof path, ".again.XXXXXX");
+	fd = whisker_temp_create(path);
+	ok(fd >= 0, "the table's slots are reusable");
+	if (fd >= 0) {
+		close(fd);
+		whisker_temp_cleanup();
+	}
+	ok(count_entries() == 0, "nothing left");
+	/* whisker_temp_cleanup with nothing registered is harmless */
+	whisker_temp_cleanup();
+	ok(whisker_temp_register("never-made") == 0, "register a name");
+	whisker_temp_forget("never-made");
 }
 
 int main(void)
@@ -570,6 +881,9 @@ int main(void)
 	test_write_errors();
 	test_stdout();
 	test_large();
+	test_json_utf8();
+	test_links();
+	test_temps();
 	ok(count_entries() == 0, "no file left behind in the test directory");
 	rmdir(dir);
 	return tap_done();
