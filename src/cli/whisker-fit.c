@@ -456,7 +456,7 @@ static char *plot_temp(const char *path)
 	if (!t)
 		return NULL;
 	snprintf(t, len, "%.*s.%s.XXXXXX", (int)dlen, path, path + dlen);
-	int fd = mkstemp(t);
+	int fd = whisker_temp_create(t); /* removed by a fatal signal */
 	if (fd < 0) {
 		int e = errno;
 		free(t);
@@ -551,7 +551,7 @@ static int gnuplot_run(options *o, const char *tmp, const char *script, size_t l
 		else
 			cli_errorf(&o->c, "--plot: gnuplot killed by signal %d", WTERMSIG(status));
 		rc = EX_SOFTWARE;
-	} else if (rename(tmp, o->plot) != 0) {
+	} else if (whisker_temp_commit(tmp, o->plot) != 0) {
 		cli_errorf(&o->c, "cannot create %s: %s", o->plot, strerror(errno));
 		rc = EX_CANTCREAT;
 	}
@@ -572,7 +572,7 @@ static int make_plot(options *o, const char *title, const cols *ks, const whiske
 	size_t len = 0;
 	FILE *f = open_memstream(&script, &len);
 	if (!f) {
-		unlink(tmp);
+		whisker_temp_discard(tmp);
 		free(tmp);
 		cli_errorf(&o->c, "--plot: out of memory");
 		return EX_OSERR;
@@ -599,7 +599,7 @@ static int make_plot(options *o, const char *title, const cols *ks, const whiske
 	int rc = bad ? (cli_errorf(&o->c, "--plot: out of memory"), EX_OSERR) :
 	         gnuplot_run(o, tmp, script, len);
 	if (rc)
-		unlink(tmp);
+		whisker_temp_discard(tmp);
 	free(script);
 	free(tmp);
 	return rc;

@@ -161,6 +161,22 @@ else
 	skip "SIGINT, SIGTERM, SIGHUP mid-run: env --default-signal is missing"
 fi
 
+# the --plot temporary: a stand-in gnuplot that never finishes
+mkdir fakebin plotdir
+printf '#!/bin/sh\necho $$ >"%s/gp.pid"\nexec sleep 30\n' "$T" >fakebin/gnuplot
+chmod 755 fakebin/gnuplot
+PATH="$T/fakebin:$PATH" "$F" scale --plot plotdir/p.svg -o /dev/null "$DATA/scale-ef10.csv" 2>/dev/null &
+pid=$!
+i=0
+while [ ! -s gp.pid ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+had=$(hidden plotdir)
+kill -TERM $pid
+wait $pid
+rc=$?
+[ -s gp.pid ] && kill "$(cat gp.pid)" 2>/dev/null
+[ -n "$had" ] && [ "$rc" -eq 143 ] && [ -z "$(ls -A plotdir)" ]
+ok $? "SIGTERM while gnuplot draws: exit $rc (want 143), plot temporary ${had:-none} seen before, nothing left"
+
 # --- /dev/full: every program's output, --help and --version ---------------------
 full() { # full DESCRIPTION -- command...
 	desc=$1; shift 2
