@@ -263,8 +263,8 @@ static void test_numbers(void)
 	st = whisker_csv_number(c, 0, &v, &e);
 	is_err(st, WHISKER_EDATA, &e, "not a number: \"Inf\"", "Inf");
 	st = whisker_csv_number(c, 1, &v, &e);
-	is_err(st, WHISKER_EDATA, &e, "num.csv:4: column \"load\": not a number: "
-	       "\"1e999\"", "overflow");
+	is_err(st, WHISKER_EDATA, &e, "num.csv:4: column \"load\": number out of range: "
+	       "\"1e999\"", "overflow: out of range, as for an option");
 	whisker_csv_next(c, &got, &e);
 	st = whisker_csv_number(c, 0, &v, &e);
 	is_err(st, WHISKER_EDATA, &e, "not a number: \"0x1A\"", "hex");
