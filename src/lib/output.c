@@ -767,11 +767,14 @@ static char *dup_str(const char *s)
 
 /* The file that path's chain of symbolic links ends at (path itself when
  * it is no link, or names nothing yet); a relative link is read from the
- * link's own directory.  NULL and errno on failure (ELOOP past 40). */
-static char *follow_links(const char *path)
+ * link's own directory.  *magic is set when the chain reaches a link of
+ * /proc (/proc/self/fd/N), whose text is no path to rename over.  NULL and
+ * errno on failure (ELOOP past 40). */
+static char *follow_links(const char *path, int *magic)
 {
 	char *cur = dup_str(path);
 
+	*magic = 0;
 	for (int hops = 0; cur; hops++) {
 		struct stat lsb;
 		size_t cap = PATH_MAX;
@@ -780,6 +783,10 @@ static char *follow_links(const char *path)
 
 		if (lstat(cur, &lsb) != 0 || !S_ISLNK(lsb.st_mode))
 			return cur;
+		if (strncmp(cur, "/proc/", 6) == 0) {
+			*magic = 1;
+			return cur;
+		}
 		if (hops == 40) {
 			free(cur);
 			errno = ELOOP;
@@ -860,7 +867,7 @@ whisker_status whisker_writer_open(whisker_writer **out, const char *path,
 {
 	whisker_writer *w;
 	struct stat sb, so, tb;
-	int fd, exists;
+	int fd, exists, magic;
 
 	*out = NULL;
 	if (fmt != WHISKER_FMT_CSV && fmt != WHISKER_FMT_TSV &&
@@ -897,10 +904,26 @@ whisker_status whisker_writer_open(whisker_writer **out, const char *path,
 		*out = w;
 		return WHISKER_OK;
 	}
+	if (exists && fstat(STDERR_FILENO, &so) == 0 &&
+	    so.st_dev == sb.st_dev && so.st_ino == sb.st_ino) {
+		/* standard error likewise (/dev/stderr), through a copy of
+		 * its descriptor that close() may close */
+		if ((fd = dup(STDERR_FILENO)) < 0 || !(w->fp = fdopen(fd, "w"))) {
+			int e = errno;
+
+			if (fd >= 0)
+				close(fd);
+			return cant_create(w, path, e, err);
+		}
+		*out = w;
+		return WHISKER_OK;
+	}
 	if (exists && !S_ISREG(sb.st_mode))
 		return open_in_place(w, out, err);
-	if (!(w->target = follow_links(path)))
+	if (!(w->target = follow_links(path, &magic)))
 		return cant_create(w, path, errno, err);
+	if (magic)
+		return open_in_place(w, out, err);
 	if (exists) {
 		/* a link the name does not lead back through (a deleted file
 		 * under /proc/self/fd): nothing to rename over */

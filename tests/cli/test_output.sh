@@ -69,7 +69,16 @@ ok $? "the same with >>: appended, not replaced"
 "$D" --preset EF10 -o so 2>/dev/null | cat >pipe.out
 cmp -s pipe.out ref.csv && [ -L so ]
 ok $? "the same with standard output a pipe"
-is_eq "$(hidden)" "" "no temporary file beside the /proc/self/fd/1 link"
+ln -s /proc/self/fd/2 se
+echo first >se.out
+"$D" --preset EF10 -o se 2>>se.out
+[ "$(head -1 se.out)" = first ] && grep -v ': warning: ' se.out | tail -n +2 | cmp -s - ref.csv
+ok $? "-o to a link to /proc/self/fd/2: appended to standard error's file, not replaced"
+[ -L se ]; ok $? "the /proc/self/fd/2 link stays"
+echo OLD >fd3.out
+"$D" --preset EF10 -o /proc/self/fd/3 3>fd3.out 2>/dev/null
+cmp -s fd3.out ref.csv; ok $? "-o /proc/self/fd/3: written in place through the descriptor's file"
+is_eq "$(hidden)" "" "no temporary file beside the /proc/self/fd links"
 
 # --- a replaced file keeps its mode and owner --------------------------------
 echo OLD >m600.csv
@@ -137,25 +146,28 @@ fi
 # A background job of a non-interactive shell ignores SIGINT, and an ignored
 # signal stays ignored (as it should); env --default-signal restores it.
 if env --default-signal=INT true 2>/dev/null; then
-	for sig in INT TERM HUP; do
-		mkdir "sig$sig"
-		env --default-signal=INT,HUP "$D" $BIG -o "sig$sig/big.csv" 2>/dev/null &
+	for run in INT:1 TERM:1 HUP:1 TERM:4; do
+		sig=${run%:*}
+		jobs=${run#*:}
+		dir=sig$sig$jobs
+		mkdir "$dir"
+		env --default-signal=INT,HUP "$D" $BIG --jobs "$jobs" -o "$dir/big.csv" 2>/dev/null &
 		pid=$!
 		# wait (at most 5 s) for the temporary file, then 0.3 s more
 		i=0
-		while [ -z "$(hidden "sig$sig")" ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
-		had=$(hidden "sig$sig")
+		while [ -z "$(hidden "$dir")" ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
+		had=$(hidden "$dir")
 		sleep 0.3
 		kill -"$sig" $pid
 		( sleep 5; kill -9 $pid 2>/dev/null ) &
 		guard=$!
-		wait $pid
+		wait $pid 2>/dev/null
 		rc=$?
 		kill $guard 2>/dev/null
 		case $sig in INT) want=130 ;; TERM) want=143 ;; HUP) want=129 ;; esac
-		[ -n "$had" ] && [ "$rc" -eq "$want" ] && [ -z "$(ls -A "sig$sig")" ]
-		ok $? "SIG$sig mid-run with -o: exit $rc (want $want), temporary ${had:-none} seen before, nothing left"
-		rm -rf "sig$sig"
+		[ -n "$had" ] && [ "$rc" -eq "$want" ] && [ -z "$(ls -A "$dir")" ]
+		ok $? "SIG$sig mid-run with -o and --jobs $jobs: exit $rc (want $want), temporary ${had:-none} seen before, nothing left"
+		rm -rf "$dir"
 	done
 else
 	skip "SIGINT, SIGTERM, SIGHUP mid-run: env --default-signal is missing"
@@ -171,7 +183,7 @@ i=0
 while [ ! -s gp.pid ] && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
 had=$(hidden plotdir)
 kill -TERM $pid
-wait $pid
+wait $pid 2>/dev/null
 rc=$?
 [ -s gp.pid ] && kill "$(cat gp.pid)" 2>/dev/null
 [ -n "$had" ] && [ "$rc" -eq 143 ] && [ -z "$(ls -A plotdir)" ]
