@@ -967,13 +967,15 @@ static void note_errno(whisker_writer *w, whisker_status st)
 static void set_mode(whisker_writer *w)
 {
 	int fd = fileno(w->fp);
+	struct stat tb;
 	mode_t mode;
 
 	if (w->replace) {
 		mode = w->old_mode;
 		/* chown first: it clears the set-id bits that chmod then
 		 * restores; a file we may not give away keeps them off */
-		if ((w->old_uid != geteuid() || w->old_gid != getegid()) &&
+		if (fstat(fd, &tb) == 0 &&
+		    (tb.st_uid != w->old_uid || tb.st_gid != w->old_gid) &&
 		    fchown(fd, w->old_uid, w->old_gid) != 0 &&
 		    fchown(fd, (uid_t)-1, w->old_gid) != 0)
 			mode &= ~(mode_t)(S_ISUID | S_ISGID);

@@ -803,6 +803,42 @@ static void test_links(void)
 	umask(old);
 }
 
+/* whisker_writer_header and _open_mem fill the error record. */
+static void test_header_errors(void)
+{
+	const char *names[] = { "a", "b" };
+	whisker_writer *w;
+	whisker_error err;
+	whisker_status st;
+	static char block[200 * 1024];
+
+	memset(&err, 0, sizeof err);
+	st = whisker_writer_open_mem(&w, WHISKER_FMT_JSON, 0, &err);
+	ok(st == WHISKER_OK, "open_mem with an error record");
+	if (st == WHISKER_OK) {
+		st = whisker_writer_header(w, 2, names, &err);
+		ok(st == WHISKER_OK && err.msg[0] == '\0', "header on a memory writer: OK, no message");
+		whisker_writer_close(w, 0, NULL);
+	}
+	st = whisker_writer_open(&w, "/dev/full", WHISKER_FMT_CSV, 0, &err);
+	if (st != WHISKER_OK) {
+		ok(0, "open /dev/full: %s", err.msg);
+		return;
+	}
+	memset(block, 'x', sizeof block);
+	whisker_writer_bytes(w, block, sizeof block);
+	memset(&err, 0x55, sizeof err); /* as uninitialised as it gets */
+	st = whisker_writer_header(w, 2, names, &err);
+	{
+		int filled = memchr(err.msg, '\0', sizeof err.msg) != NULL;
+
+		ok(st == WHISKER_EIO && filled && strstr(err.msg, "write error on /dev/full") != NULL,
+		   "header after a write error: EIO with the message \"%.80s\"",
+		   filled ? err.msg : "(not filled)");
+	}
+	whisker_writer_close(w, 0, NULL);
+}
+
 /* The table of temporary files that a signal handler empties. */
 static void test_temps(void)
 {
@@ -884,6 +920,7 @@ int main(void)
 	test_json_utf8();
 	test_links();
 	test_temps();
+	test_header_errors();
 	ok(count_entries() == 0, "no file left behind in the test directory");
 	rmdir(dir);
 	return tap_done();
