@@ -353,6 +353,13 @@ static whisker_status parse_sweep(cli *c, const cli_program *p, void *ctx, const
 		return cli_bad(c, "--sweep: %s: COUNT \"%s\" is not a positive whole number", buf, f[sw->log + 2]);
 	if (sw->log && !(sw->a > 0 && sw->b > 0))
 		return cli_bad(c, "--sweep: %s: a log sweep needs positive START and STOP", buf);
+	/* the range lies between its ends: both in the domain, all in it */
+	if (sw->id < CLI_SWEEP_OWN) {
+		whisker_error e;
+		if (whisker_param_check((size_t)sw->id, sw->a, &e) != WHISKER_OK ||
+		    whisker_param_check((size_t)sw->id, sw->b, &e) != WHISKER_OK)
+			return cli_bad(c, "--sweep %s: %s", buf, e.msg);
+	}
 	c->nsweep++;
 	return WHISKER_OK;
 }
@@ -373,6 +380,7 @@ static whisker_status common_option(cli *c, const cli_program *p, void *ctx, int
                                     const char *arg)
 {
 	unsigned long long v;
+	whisker_error e;
 	whisker_status st;
 
 	switch (opt) {
@@ -431,7 +439,6 @@ static whisker_status common_option(cli *c, const cli_program *p, void *ctx, int
 		return WHISKER_OK;
 	case CLI_OPT_PRESET: {
 		whisker_design tmp;
-		whisker_error e;
 		whisker_design_defaults(&tmp);
 		if (whisker_preset_apply(&tmp, arg, &e) != WHISKER_OK)
 			return cli_bad(c, "--preset: %s", e.msg);
@@ -455,6 +462,8 @@ static whisker_status common_option(cli *c, const cli_program *p, void *ctx, int
 		double val;
 		if ((st = cli_value(c, pi->name, arg, pi->si_unit, &val)))
 			return st;
+		if (whisker_param_check(id, val, &e) != WHISKER_OK)
+			return cli_bad(c, "--%s: %s", pi->name, e.msg);
 		for (k = 0; k < c->nset && c->set_id[k] != id; k++)
 			;
 		if (k == c->nset) {

@@ -50,16 +50,28 @@ typedef struct {
 	int nfiles;
 } options;
 
+/* A positive (or, with zero_ok, non-negative) normal number. */
+static whisker_status positive(cli *c, const char *name, const char *arg, const char *unit,
+                               double *out, int zero_ok)
+{
+	whisker_status st = cli_value(c, name, arg, unit, out);
+	if (st)
+		return st;
+	if (zero_ok ? !(*out == 0 || isnormal(*out)) || *out < 0 : !(isnormal(*out) && *out > 0))
+		return cli_bad(c, "--%s: must be %s, got %s", name, zero_ok ? "non-negative" : "positive", arg);
+	return WHISKER_OK;
+}
+
 static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 {
 	options *o = ctx;
 	switch (key) {
-	case OPT_ARM: return cli_value(c, "arm", arg, "m", &o->arm);
+	case OPT_ARM: return positive(c, "arm", arg, "m", &o->arm, 0);
 	case OPT_FROM: return cli_value(c, "from", arg, "s", &o->from);
 	case OPT_TO: return cli_value(c, "to", arg, "s", &o->to);
-	case OPT_STIFF: return cli_value(c, "stiffness", arg, "N m/rad", &o->K);
-	case OPT_UK: return cli_value(c, "u-stiffness", arg, "N m/rad", &o->uK);
-	case OPT_UJ: return cli_value(c, "u-inertia", arg, "kg m2", &o->uJ);
+	case OPT_STIFF: return positive(c, "stiffness", arg, "N m/rad", &o->K, 0);
+	case OPT_UK: return positive(c, "u-stiffness", arg, "N m/rad", &o->uK, 1);
+	case OPT_UJ: return positive(c, "u-inertia", arg, "kg m2", &o->uJ, 1);
 	case OPT_NODRIFT: o->drift = 0; return WHISKER_OK;
 	case OPT_NOINT: o->intercept = 0; return WHISKER_OK;
 	case OPT_SIGNAL: o->signal = arg; return WHISKER_OK;
@@ -352,8 +364,11 @@ static int make_plot(options *o, const char *title, const cols *ks, const whiske
 
 static whisker_status design(options *o, whisker_design *d, whisker_error *err)
 {
+	whisker_status st;
 	whisker_design_defaults(d);
-	return cli_apply_design(&o->c, d, NULL, err);
+	if ((st = cli_apply_design(&o->c, d, NULL, err)))
+		return st;
+	return whisker_design_check(d, err);
 }
 
 /* A fit's output row: the file, then the result's table. */

@@ -95,6 +95,12 @@ whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
 		if (m->param_col[id] >= 0) {
 			if ((st = whisker_csv_number(csv, (size_t)m->param_col[id], &v, err)))
 				return st;
+			if (whisker_param_check(id, v, err) != WHISKER_OK) {
+				char msg[sizeof err->msg];
+				snprintf(msg, sizeof msg, "%s", err->msg);
+				return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+				                    whisker_csv_colraw(csv, (size_t)m->param_col[id]), "%s", msg);
+			}
 			whisker_param_set(d, id, v, WHISKER_SRC_ROW);
 		}
 		if (!u)

@@ -58,7 +58,7 @@ expect_fail 64 'expected full, summary or none' "a bad --warnings mode" -- "$D" 
 
 # --- sweeps are checked before the first byte ---------------------------------------------
 "$D" --preset EF10 --sweep length=0.3:-0.1:5000 >out.csv 2>err.txt; rc=$?
-[ $rc -eq 64 ] && [ ! -s out.csv ] && grep -q "sweep row 5000: length" err.txt
+[ $rc -eq 64 ] && [ ! -s out.csv ] && grep -q -- "--sweep length: must be positive, got -0.1 m" err.txt
 ok $? "a sweep leaving the parameter's domain fails before writing (exit $rc, $(wc -c <out.csv) bytes)"
 for k in 1 2; do
 	"$D" --preset EF10 --sweep length=0.3:-0.1:5000 --shard $k/2 >out.csv 2>/dev/null; rc=$?

@@ -58,9 +58,11 @@ expect_fail 64 "--shard" "shard without /" -- "$D" --preset EF10 --sweep length=
 expect_fail 64 "only one design" "shard of a single design" -- "$D" --preset EF10 --shard 1/2
 expect_fail 64 "give no FILE" "sweep with a FILE" -- "$D" --preset EF10 --sweep length=1:2:2 rows.csv
 expect_fail 64 "standard input" "shard of standard input" -- "$D" --preset EF10 --shard 1/2 -
-expect_fail 64 "sweep row 1: length: must be positive, got -1 m" "sweep into invalid values" -- "$D" --preset EF10 --sweep length=-1:1:3
-expect_fail 64 "sweep row 1: length: must be positive" "invalid values with --jobs 2" -- "$D" --preset EF10 --sweep length=-1:1:30000 --jobs 2
-expect_fail 64 "sweep row 50001: length: must be positive, got -1 m" "invalid value late in a threaded sweep" -- "$D" --preset EF10 --sweep length=1:-1:50001 --jobs 2 -o "$T/late.csv"
+expect_fail 64 "--sweep length: must be positive, got -1 m" "sweep into invalid values" -- "$D" --preset EF10 --sweep length=-1:1:3
+expect_fail 64 "--sweep length: must be positive" "invalid values with --jobs 2" -- "$D" --preset EF10 --sweep length=-1:1:30000 --jobs 2
+expect_fail 64 "--sweep length: must be positive, got -1 m" "invalid value late in a threaded sweep" -- "$D" --preset EF10 --sweep length=1:-1:50001 --jobs 2 -o "$T/late.csv"
+# a limit between parameters, met at the sweep's first rows and broken at its last: refused before any output
+expect_fail 64 "sweep row 50001: " "a cross-parameter limit broken late in a threaded sweep" -- "$D" --preset EF10 --sweep wetted-length=0.1:0.3:50001 --jobs 2 -o "$T/late.csv"
 [ ! -e "$T/late.csv" ]; ok $? "no -o file after a failed threaded sweep"
 expect_fail 1 "--strict: warning W01" "--strict in a threaded sweep" -- "$D" --preset EF10 --sweep length=0.1:0.2:30000 --jobs 2 --strict
 expect_fail 64 "--jobs" "bad --jobs" -- "$D" --preset EF10 --sweep length=0.1:0.2:3 --jobs 0
