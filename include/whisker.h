@@ -44,6 +44,11 @@ typedef struct whisker_error {
 	long line;
 	char column[128];
 	char msg[768];
+	/* 1: the message is about a parameter, and column holds its name in
+	 * option spelling ("boundary-constant", "u-modulus", "target-fr"),
+	 * not a file's column; the caller adds "--" or the batch column.
+	 * Set by whisker_fail_param. */
+	int param;
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
@@ -60,7 +65,18 @@ whisker_status whisker_fail(whisker_error *err, whisker_status st,
 	__attribute__((format(printf, 6, 7)))
 #endif
 	;
-/* "file:line: column "c": message" (only the parts that are set). */
+/* The same about parameter name (option spelling): err->column = name,
+ * err->param = 1, no file or line.  The message says what is wrong with
+ * the value, without the name: "must be positive, got -1". */
+whisker_status whisker_fail_param(whisker_error *err, whisker_status st,
+                                  const char *name, const char *fmt, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 4, 5)))
+#endif
+	;
+/* "file:line: column "c": message" (only the parts that are set).  For a
+ * parameter message (err->param): "name: message" without a file, and
+ * column "name" with the batch spelling (- as _) with one. */
 void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* ------------------------------------------------------------------ */
@@ -69,7 +85,8 @@ void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* Parse the whole of s (surrounding ASCII spaces allowed) as a finite
  * decimal double.  Rejects empty, hex, inf, nan, trailing garbage and
- * overflow.  Returns 0 on success, -1 otherwise (out untouched). */
+ * overflow.  Returns 0 on success, -1 otherwise (out untouched; errno
+ * ERANGE when the number is well formed but too large for a double). */
 int whisker_parse_double(const char *s, double *out);
 int whisker_parse_double_n(const char *s, size_t len, double *out);
 
@@ -163,20 +180,27 @@ typedef enum {
 typedef struct whisker_writer whisker_writer;
 
 /* path NULL or "-": standard output; else a temporary file beside path,
- * renamed over it by whisker_writer_close(w, 1, ...).  precision as in
- * whisker_format_double. */
+ * renamed over it by whisker_writer_close(w, 1, ...).  Symbolic links are
+ * followed: the temporary file goes beside the final target, which is
+ * replaced and keeps its mode (and, where permitted, owner and group); an
+ * existing target that is not a regular file (device, FIFO, socket, or
+ * standard output under another name) is written in place.  precision as
+ * in whisker_format_double. */
 whisker_status whisker_writer_open(whisker_writer **out, const char *path,
                                    whisker_format fmt, int precision,
                                    whisker_error *err);
 /* Column names; csv/tsv print the header line, json keeps the keys. */
 whisker_status whisker_writer_header(whisker_writer *w, size_t n,
-                                     const char *const *names);
+                                     const char *const *names,
+                                     whisker_error *err);
 void whisker_writer_num(whisker_writer *w, double x); /* non-finite: empty/null */
 /* n numbers as n fields: the same output as n whisker_writer_num calls,
  * with one buffer reservation (the hot path of sweeps). */
 void whisker_writer_nums(whisker_writer *w, const double *x, size_t n);
 void whisker_writer_str(whisker_writer *w, const char *s);  /* text field */
-void whisker_writer_raw(whisker_writer *w, const char *s, size_t len); /* echoed input cell: json number if numeric */
+/* echoed input cell: json number if numeric; in json, bytes that are not
+ * UTF-8 become U+FFFD (as in every json string) */
+void whisker_writer_raw(whisker_writer *w, const char *s, size_t len);
 void whisker_writer_null(whisker_writer *w); /* empty cell / null */
 whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err);
 /* Pass the rows written so far on to the file or pipe (fflush). */
@@ -189,7 +213,7 @@ void whisker_writer_hide_header(whisker_writer *w);
  * empties it; whisker_writer_bytes appends such bytes to another writer.
  * Close a memory writer with whisker_writer_close(w, 0, NULL). */
 whisker_status whisker_writer_open_mem(whisker_writer **out, whisker_format fmt,
-                                       int precision);
+                                       int precision, whisker_error *err);
 const char *whisker_writer_mem(whisker_writer *w, size_t *len);
 void whisker_writer_mem_reset(whisker_writer *w);
 void whisker_writer_bytes(whisker_writer *w, const char *s, size_t len);
@@ -306,14 +330,26 @@ typedef struct whisker_design {
 	unsigned char src[64]; /* source of each vocabulary entry (by id)  */
 } whisker_design;
 
+/* Domain of a vocabulary parameter, checked by whisker_param_check. */
+typedef enum {
+	WHISKER_DOM_FINITE = 0, /* any finite value (speed: a sign is a direction) */
+	WHISKER_DOM_POSITIVE,   /* > 0                                          */
+	WHISKER_DOM_NONNEG,     /* >= 0                                         */
+	WHISKER_DOM_FRACTION    /* strictly between 0 and 1                     */
+} whisker_domain;
+
 /* Parameter vocabulary: one table drives options, batch columns, JSON keys,
- * --help and the man page (SPEC.md "One vocabulary"). */
+ * --help and the man page (SPEC.md "One vocabulary").  Ids are the
+ * WHISKER_P_* constants. */
 typedef struct {
 	const char *name;    /* option name: "membrane-thickness"          */
 	const char *column;  /* batch column / JSON key: "membrane_thickness" */
-	const char *si_unit; /* "m", "Pa", "1" (dimensionless) ...          */
+	const char *si_unit; /* "m", "Pa", "1" (dimensionless, no angle) ... */
 	const char *help;    /* one line                                    */
 	size_t offset;       /* offset of the double in whisker_design      */
+	whisker_domain domain;
+	int optional;        /* NAN means "not given" (e.g. tip-diameter)   */
+	int at_most;         /* id of a parameter it must not exceed, or -1 */
 } whisker_param_info;
 
 size_t whisker_param_count(void);
@@ -339,6 +375,35 @@ const char *whisker_preset_name(size_t i);
 const char *whisker_preset_help(size_t i);
 /* The default whisker diameter of MODEL.md section 0 item 2. */
 double whisker_default_diameter(void);
+
+/* Design rows of a CSV file (batch input): columns named by parameter
+ * (units in headers converted), u_NAME uncertainty columns, preset and
+ * medium columns. */
+#define WHISKER_MAX_PARAMS 64
+typedef struct {
+	long param_col[WHISKER_MAX_PARAMS]; /* column of parameter id, -1    */
+	long u_col[WHISKER_MAX_PARAMS];     /* column of u_NAME, -1          */
+	long preset_col, medium_col;
+	size_t known;           /* parameter, preset and medium columns found */
+	int has_u;
+	whisker_design base;    /* a row's design without a preset cell       */
+	const double *u_base;   /* uncertainties without a u_ cell (NULL: 0)  */
+	/* the design of a row whose preset cell says preset (the caller's
+	 * options applied on top); remembered for the next rows */
+	whisker_status (*preset_base)(void *ctx, const char *preset,
+	                              whisker_design *d, whisker_error *err);
+	void *ctx;
+	whisker_design row_base;
+	char row_preset[64];
+} whisker_design_map;
+/* Map the columns of csv's header (the callbacks and base stay). */
+whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
+                                         whisker_error *err);
+/* The design (and, when u != NULL, the uncertainties by parameter id) of
+ * the current row.  Bad cells: WHISKER_EDATA with file, line, column. */
+whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
+                                      whisker_design *d, double *u,
+                                      whisker_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (MODEL.md sections 2, 4, 6, 7)                          */
@@ -400,12 +465,17 @@ typedef struct {
 } whisker_prediction;
 
 /* Lumped K, B, J (MODEL.md eq 1, 5 and section 4).  Needs k1 (or E1 and n)
- * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing. */
+ * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing.  A
+ * parameter out of its domain (whisker_design_check) or a result out of
+ * the double range is WHISKER_EUSAGE with a parameter message
+ * (whisker_fail_param) naming the input. */
 whisker_status whisker_lumped(const whisker_design *dsg, double *K, double *B,
                               double *J, whisker_error *err);
 /* J from geometry (section 4), ignoring dsg->J. */
 double whisker_inertia_geometry(const whisker_design *dsg);
-/* Full prediction with warnings. */
+/* Full prediction with warnings; refuses like whisker_lumped, and when
+ * any output defined for the design is not finite.  k1 and b1 are
+ * reported as used (a given k1 exactly as given). */
 whisker_status whisker_predict(const whisker_design *dsg,
                                whisker_prediction *p, whisker_error *err);
 /* The same with warning codes only (p->warn.text left unset): for batches,
@@ -585,6 +655,10 @@ void whisker_materials_free(whisker_material *m);
 /* Default location of the shipped library: $WHISKER_MATERIALS if set, else
  * the compiled-in data directory (WHISKER_DATADIR "/materials.csv"). */
 const char *whisker_materials_default_path(void);
+/* The library a program should read: $WHISKER_MATERIALS, the installed
+ * file, or data/materials.csv beside a program run from the build tree
+ * (buf holds that path). */
+const char *whisker_materials_locate(char *buf, size_t size);
 
 typedef enum {
 	WHISKER_RANK_OK = 0,      /* ranked                                   */
@@ -628,7 +702,10 @@ whisker_status whisker_materials_rank(const whisker_design *base,
  * default 1e-5.  p (may be NULL) receives the central prediction;
  * u_out[j] is NAN where output j is undefined at x or at a perturbed
  * point.  unused (may be NULL, param_count entries) is set to 1 for an
- * input with u > 0 that changed no output (e.g. k1 while modulus rules). */
+ * input with u > 0 that changed no output (e.g. k1 while modulus rules).
+ * WHISKER_EUSAGE with a parameter message on "u-NAME" when u is negative,
+ * when the step reaches beyond a non-zero value (u > |x|/step_rel: too
+ * large for a first-order result) or when a variance overflows. */
 whisker_status whisker_gum(const whisker_design *dsg, const double *u,
                            double step_rel, whisker_prediction *p,
                            double *u_out, unsigned char *unused,
@@ -985,6 +1062,103 @@ long whisker_log_line(const whisker_log_stream *s);
 /* Header facts (n counts the rows returned so far; no arrays). */
 const whisker_log *whisker_log_info(const whisker_log_stream *s);
 void whisker_log_close(whisker_log_stream *s);
+
+/* ------------------------------------------------------------------ */
+/* Parameter ids and domains; the membrane formulas of eq 5            */
+/* ------------------------------------------------------------------ */
+
+/* Vocabulary ids, in the order of the table: whisker_param_get(id),
+ * whisker_param_set(dsg, id, ...) and dsg->src[id] take them. */
+enum {
+	WHISKER_P_LENGTH = 0,
+	WHISKER_P_FOLLICLE_LENGTH,
+	WHISKER_P_MEMBRANE_DIAMETER,
+	WHISKER_P_MEMBRANE_THICKNESS,
+	WHISKER_P_WHISKER_DIAMETER,
+	WHISKER_P_TIP_DIAMETER,
+	WHISKER_P_WETTED_LENGTH,
+	WHISKER_P_WHISKER_DENSITY,
+	WHISKER_P_WHISKER_MODULUS,
+	WHISKER_P_FLUID_DENSITY,
+	WHISKER_P_KINEMATIC_VISCOSITY,
+	WHISKER_P_ADDED_MASS,
+	WHISKER_P_DRAG_COEFFICIENT,
+	WHISKER_P_STROUHAL,
+	WHISKER_P_MODULUS,
+	WHISKER_P_VISCOSITY,
+	WHISKER_P_BOUNDARY_CONSTANT,
+	WHISKER_P_K1,
+	WHISKER_P_B1,
+	WHISKER_P_SENSOR_STIFFNESS,
+	WHISKER_P_SENSOR_DAMPING,
+	WHISKER_P_CALIBRATION,
+	WHISKER_P_MAX_ANGLE,
+	WHISKER_P_RESOLUTION,
+	WHISKER_P_SATURATION_VOLTAGE,
+	WHISKER_P_INERTIA,
+	WHISKER_P_INERTIA_EXTRA,
+	WHISKER_P_SHAFT_COEFFICIENT,
+	WHISKER_P_SPEED,
+	WHISKER_P_SPEED_MIN,
+	WHISKER_P_SPEED_MAX,
+	WHISKER_P_FREQUENCY,
+	WHISKER_P_FORCE_AMPLITUDE,
+	WHISKER_P_SETTLING_FRACTION,
+	WHISKER_NPARAM
+};
+
+/* value in the domain of parameter id?  WHISKER_OK, or WHISKER_EUSAGE with
+ * a parameter message (whisker_fail_param: err->column = the name), e.g.
+ * "must be positive, got -1".  NAN passes for an optional parameter
+ * (meaning "not given"); infinities never pass.  The limits between
+ * parameters (at_most) are checked by whisker_design_check. */
+whisker_status whisker_param_check(size_t id, double value, whisker_error *err);
+/* Every parameter of dsg in its domain, then the limits between them:
+ * wetted-length <= length, speed-min <= speed-max (1e-9 relative slack).
+ * whisker_lumped and whisker_predict call it, so a design out of its
+ * domain is refused by the library itself. */
+whisker_status whisker_design_check(const whisker_design *dsg,
+                                    whisker_error *err);
+
+/* Second moment of area of a circular section of diameter d, pi d^4/64:
+ * the membrane's I of eq 5 and the shaft's I_w of eq 7. */
+double whisker_disc_moment(double d);
+/* eq 5: k1 = n E1 I/h (material E1), or b1 = n mu1 I/h (material mu1). */
+double whisker_eq5(double n, double material, double D, double h);
+/* eq 5 solved for the material: E1 = k1 h/(n I) (or mu1 = b1 h/(n I)). */
+double whisker_eq5_material(double value, double n, double D, double h);
+/* eq 5 solved for the thickness: h = n E1 I/k1 (model section 0 item 9). */
+double whisker_eq5_thickness(double value, double n, double material,
+                             double D);
+/* (eq 5 solved for n is whisker_implied_n.) */
+
+/* ------------------------------------------------------------------ */
+/* Temporary files: removed when a fatal signal ends the program       */
+/* ------------------------------------------------------------------ */
+
+/* The library keeps a small table (8 entries) of the temporary files in
+ * use: the -o writers' and any a program registers (a plot being drawn).
+ * Each call below blocks SIGHUP, SIGINT, SIGPIPE and SIGTERM in the calling
+ * thread while it runs, so that no signal falls between creating a file
+ * and registering it.  Relative names stay relative: do not chdir while a
+ * temporary file is registered. */
+
+/* mkstemp(tmpl) and register the file; the descriptor, or -1 and errno
+ * (EMFILE: the table is full). */
+int whisker_temp_create(char *tmpl);
+/* Register a file made otherwise; 0, or -1 and errno. */
+int whisker_temp_register(const char *path);
+/* rename(tmp, path) and forget tmp; on failure tmp is unlinked: 0, or -1
+ * and the errno of rename. */
+int whisker_temp_commit(const char *tmp, const char *path);
+/* unlink(tmp) and forget it. */
+void whisker_temp_discard(const char *tmp);
+/* Forget path without touching the file. */
+void whisker_temp_forget(const char *path);
+/* Unlink every registered file this process made.  Async-signal-safe
+ * (atomic loads, getpid, unlink): for a fatal-signal handler, which then
+ * re-raises the signal. */
+void whisker_temp_cleanup(void);
 
 /* ------------------------------------------------------------------ */
 /* Calibration (whisker-calib): bench, tow tank, inverse, datasheet     */

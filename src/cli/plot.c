@@ -65,7 +65,7 @@ static char *plot_temp(const char *path)
 	if (!t)
 		return NULL;
 	snprintf(t, len, "%.*s.%s.XXXXXX", (int)dlen, path, path + dlen);
-	fd = mkstemp(t);
+	fd = whisker_temp_create(t); /* removed by a fatal signal */
 	if (fd < 0) {
 		int e = errno;
 		free(t);
@@ -91,7 +91,7 @@ whisker_status cli_plot_begin(cli_plot *p, const char *path, int width, int heig
 		return whisker_fail(err, WHISKER_ECANTCREAT, NULL, 0, NULL, "cannot create %s: %s",
 		                    path, strerror(errno));
 	if (!(p->f = open_memstream(&p->script, &p->len))) {
-		unlink(p->tmp);
+		whisker_temp_discard(p->tmp);
 		free(p->tmp);
 		p->tmp = NULL;
 		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "--plot: out of memory");
@@ -204,11 +204,11 @@ whisker_status cli_plot_end(cli_plot *p, whisker_error *err)
 		st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "--plot: out of memory");
 	else
 		st = gnuplot_run(p->tmp, p->script, p->len, err);
-	if (st == WHISKER_OK && rename(p->tmp, p->path) != 0)
+	if (st == WHISKER_OK && whisker_temp_commit(p->tmp, p->path) != 0)
 		st = whisker_fail(err, WHISKER_ECANTCREAT, NULL, 0, NULL, "cannot create %s: %s", p->path,
 		                  strerror(errno));
 	if (st != WHISKER_OK)
-		unlink(p->tmp);
+		whisker_temp_discard(p->tmp);
 	free(p->script);
 	free(p->tmp);
 	p->script = NULL;

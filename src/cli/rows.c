@@ -190,6 +190,32 @@ static void row_texts(cli_row_fn row, void *ctx, uint64_t r, whisker_warnings *w
 		wt->mask = 0;
 }
 
+/* Before the first byte: every corner of the sweep's box (each sweep at
+ * its START and STOP) must compute, so that a range running out of a
+ * parameter's domain fails at once, and every shard agrees.  Returns the
+ * failing row + 1, or 0. */
+static uint64_t preflight(const cli *c, cli_row_fn row, void *ctx, whisker_error *err)
+{
+	int nd = c->nsweep > 12 ? 0 : c->nsweep;
+	uint64_t total = cli_sweep_rows(c);
+
+	for (uint64_t m = 0; m < (1ULL << nd) || (!nd && m < 2); m++) {
+		uint64_t r = 0;
+		whisker_warnings wo;
+		if (nd) {
+			for (int i = 0; i < nd; i++)
+				r = r * c->sw[i].count + (((m >> i) & 1) ? c->sw[i].count - 1 : 0);
+		} else {
+			r = m ? total - 1 : 0;
+		}
+		memset(&wo, 0, sizeof wo);
+		wo.notext = 1;
+		if (row(ctx, r, NULL, &wo, err) != WHISKER_OK)
+			return r + 1;
+	}
+	return 0;
+}
+
 int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *what)
 {
 	part *parts;
@@ -212,6 +238,13 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		jobs = c->strict ? jobs : 1;
 	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	whisker_error_clear(&err);
+	if ((lo = preflight(c, row, ctx, &err)) != 0) {
+		char msg[1200];
+		whisker_error_format(&err, msg, sizeof msg);   /* "length: must be ..." */
+		whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what, (unsigned long long)lo, msg);
+		return cli_usage_fail(c, &err);
+	}
+	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	st = cli_layout_open(c, L, &err);
 	/* two sets of parts: one being formatted, one being written */
 	nparts = jobs > 1 ? 2 * jobs : 1;
@@ -226,9 +259,8 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		parts[k].what = what;
 		if (jobs == 1)
 			parts[k].w = c->w;
-		else if ((st = whisker_writer_open_mem(&parts[k].w, c->format, c->precision)) != WHISKER_OK ||
-		         (st = whisker_writer_header(parts[k].w, L->nsel, (const char *const *)L->hdr)) != WHISKER_OK)
-			st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		else if ((st = whisker_writer_open_mem(&parts[k].w, c->format, c->precision, &err)) == WHISKER_OK)
+			st = whisker_writer_header(parts[k].w, L->nsel, (const char *const *)L->hdr, &err);
 	}
 	/* Rounds: thread k formats block k of a round into memory; while the
 	 * workers do a round the main thread writes the previous one out, in
@@ -285,8 +317,10 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 			err = bp->err;
 			st = bp->fail_st;
 		} else {
+			char msg[1200];
+			whisker_error_format(&bp->err, msg, sizeof msg);
 			st = whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what,
-			                  (unsigned long long)bp->fail_row + 1, bp->err.msg);
+			                  (unsigned long long)bp->fail_row + 1, msg);
 		}
 	}
 	/* merge the warning counts; the first row of each code gives the text */
@@ -355,9 +389,13 @@ typedef struct {
 /* Copy of a message, so that err can be refilled from it. */
 static whisker_status fail_at(whisker_error *err, whisker_status st, const whisker_csv *csv)
 {
-	char msg[sizeof err->msg];
+	char msg[sizeof err->msg], col[sizeof err->column];
+	int param = err->param;   /* about a parameter: name its column */
 	snprintf(msg, sizeof msg, "%s", err->msg);
-	return whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), NULL, "%s", msg);
+	snprintf(col, sizeof col, "%s", err->column);
+	st = whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), param ? col : NULL, "%s", msg);
+	err->param = param;
+	return st;
 }
 
 static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void *ctx,

@@ -649,7 +649,7 @@ static void test_record(void)
 		for (size_t i = 0; i < nc; i++)
 			names[i] = cols[i].name;
 		whisker_writer_open(&w, fmt ? pj : path, fmt ? WHISKER_FMT_JSON : WHISKER_FMT_CSV, 0, &e);
-		whisker_writer_header(w, nc, names);
+		whisker_writer_header(w, nc, names, &e);
 		for (size_t i = 0; i < nc; i++)
 			whisker_writer_column(w, &cols[i], &c);
 		whisker_writer_endrow(w, &e);
