@@ -1266,7 +1266,10 @@ typedef struct {
 	double repeat_sd;        /* pooled within-speed SD of v, V (NAN)       */
 	double repeat_s0, repeat_k; /* repeatability model s^2 = s0^2 + k^2 U^4 (V, V s2/m2) */
 	double max_resid;        /* largest |residual| of a run, V             */
-	whisker_warnings warn;
+	double lof_p;            /* lack-of-fit F test against the repeats' pure
+	                          * error: p value (NAN without repeats); W10
+	                          * below 1e-3                                 */
+	whisker_warnings warn;   /* W10: R^2 < 0.99, lack of fit             */
 } whisker_tow_fit;
 
 /* U (m/s), v (V), run ids (NULL: each row is one run; rows sharing an id

@@ -787,9 +787,40 @@ whisker_status whisker_fit_tow(const double *U, const double *v,
 			goto out;
 		}
 	}
-	if (r->r2 < 0.99)
-		whisker_warn(&r->warn, WHISKER_W10, 0,
-		             "tow fit: R^2 = %.4f < 0.99: do not trust a", r->r2);
+	/* lack of fit against the pure error of the repeats (F test) */
+	r->lof_p = NAN;
+	if (r->n_repeated > 0 && r->n_speeds > 2 && m > r->n_speeds) {
+		double pe = 0, lof = 0, *gm = calloc(r->n_speeds, sizeof *gm), *gn = calloc(r->n_speeds, sizeof *gn);
+		if (!gm || !gn) {
+			free(gm);
+			free(gn);
+			goto nomem;
+		}
+		for (size_t j = 0; j < m; j++) {
+			gm[grp[j]] += rv[j] - r->v0 - r->a * x[j];
+			gn[grp[j]] += 1;
+		}
+		for (size_t j = 0; j < m; j++) {
+			double e = rv[j] - r->v0 - r->a * x[j], d = e - gm[grp[j]] / gn[grp[j]];
+			pe += d * d;
+			lof += e * e - d * d;
+		}
+		double d1 = (double)r->n_speeds - 2, d2 = (double)(m - r->n_speeds), F = (lof / d1) / (pe / d2);
+		if (pe > 0)
+			r->lof_p = 1 - incbeta(d1 / 2, d2 / 2, d1 * F / (d1 * F + d2));
+		free(gm);
+		free(gn);
+	}
+	if (r->r2 < 0.99 || r->lof_p < 1e-3) {
+		char b[200];
+		int k = 0;
+		if (r->r2 < 0.99)
+			k = snprintf(b, sizeof b, "R^2 = %.4f < 0.99", r->r2);
+		if (r->lof_p < 1e-3)
+			snprintf(b + k, sizeof b - (size_t)k, "%slack of fit: the speeds' means leave v0 + a U|U| beyond their repeatability (p = %.2g)",
+			         k ? "; " : "", r->lof_p);
+		whisker_warn(&r->warn, WHISKER_W10, 0, "tow fit: %s: do not trust a", b);
+	}
 out:
 	free(rid); free(grp); free(ru); free(rv); free(x); free(w); free(cnt); free(ord);
 	free(sg); free(mg); free(ng); free(ug);
@@ -1347,9 +1378,17 @@ void whisker_calibration_init(whisker_calibration *c)
 
 static void merge_warnings(whisker_warnings *to, const whisker_warnings *from)
 {
-	for (int k = 1; k < WHISKER_NWARN; k++)
-		if (from->mask & (1u << k))
+	for (int k = 1; k < WHISKER_NWARN; k++) {
+		if (!(from->mask & (1u << k)))
+			continue;
+		if (to->mask & (1u << k)) { /* both fits: one message */
+			char b[sizeof to->text[k]];
+			snprintf(b, sizeof b, "%s", to->text[k]);
+			whisker_warn(to, k, (from->severe >> k) & 1, "%s; %s", b, from->text[k]);
+		} else {
 			whisker_warn(to, k, (from->severe >> k) & 1, "%s", from->text[k]);
+		}
+	}
 }
 
 void whisker_calibration_from_bench(whisker_calibration *c,

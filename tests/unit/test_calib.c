@@ -196,6 +196,17 @@ static void test_tow(void)
 		is_rel(res[3], v[3] - t.v0 - t.a * U[3] * fabs(U[3]), 1e-12, "row residual v - v0 - a U|U|");
 		is_rel(t.k95, whisker_t_quantile(0.95, 22), 1e-15, "k95 at runs - 2 degrees of freedom");
 	}
+	/* lack of fit: a sensor linear in U, towed with repeats; and none on
+	 * the model's own data (the reverse-flow log above) */
+	{
+		ok(t.lof_p > 1e-3 && !has(&t.warn, WHISKER_W10), "no lack of fit on v0 + a U|U| data (p = %.3g)", t.lof_p);
+		synth_tow_p p = { 2.5e-3, 0.05, 0.1, 1.0, 8, 3, 0, 2e-5, 0, 12 };
+		size_t n = synth_tow(&p, U, v, run);
+		for (size_t i = 0; i < n; i++)
+			v[i] += 4e-4 * U[i];      /* a linear part the model lacks */
+		whisker_fit_tow(U, v, NULL, n, &o, &t, NULL, &e);
+		ok(t.lof_p < 1e-3 && has(&t.warn, WHISKER_W10), "lack of fit found (p = %.3g): %s", t.lof_p, t.warn.text[WHISKER_W10]);
+	}
 	/* run ids: rows of one run are averaged into one run */
 	{
 		double Ur[6] = { 0.2, 0.2, 0.5, 0.5, 0.8, 0.8 }, vr[6];
