@@ -151,6 +151,15 @@ expect_fail 65 "not a number" "apply: a bad voltage cell" -- sh -c "printf 't,v\
 printf '# a comment\nC,a\n1,x\n' >badcal.csv
 expect_fail 65 'badcal.csv:3: column "a": not a number' "a bad cell in a record is named" -- "$C" apply badcal.csv exact.csv
 expect_fail 65 '<stdin>:3: column "a": not a number' "... also on standard input" -- sh -c "'$C' apply - exact.csv <badcal.csv"
+expect_fail 65 "const.csv:1: the angle does not vary" "tow --bench: a bad bench log is named" -- "$C" tow --preset EF10 --bench const.csv "$DATA/tow-ef10.csv"
+printf 't,v\n0,0.05\n' >still1.csv
+expect_fail 65 "at least 2 samples" "report: a one-sample still-water record" -- "$C" report --noise-file still1.csv cal.csv
+printf 't,U,v\n0,0.1,0.05\n0.1,0.2,0.05\n0.2,0.3,0.05\n0.3,0.4,0.05\n' >ramp.csv
+expect_fail 1 "no steady run" "tow: a raw record that never holds a speed" -- "$C" tow ramp.csv
+printf 't,v\n0,0.05\n0.01,\n0.02,0.0503\n' >holes.csv
+"$C" apply --skip-bad-rows --columns t cal.csv holes.csv >sk.csv 2>sk.err
+is_eq "$(tr '\n' ' ' <sk.csv)" "t 0 0.02 " "apply --skip-bad-rows drops the row with an empty v"
+grep -q "skipped 1" sk.err; ok $? "... and counts it: $(cat sk.err)"
 expect_fail 64 "resolution" "report: no resolution and no noise" -- "$C" report cal.csv
 expect_fail 64 "--plot draws bench and tow" "--plot with apply" -- "$C" apply --plot x.png cal.csv exact.csv
 done_testing
