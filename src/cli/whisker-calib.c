@@ -109,21 +109,18 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 
 static void help_tail(FILE *f)
 {
-	size_t n, nb;
-	const whisker_column *t = whisker_calib_bench_columns(&nb);
+	size_t n, nb, na, ns, nr;
+	const whisker_column *b = whisker_calib_bench_columns(&nb), *t = whisker_calib_columns(&n),
+	      *a = whisker_apply_columns(&na), *sp = whisker_report_speed_columns(&ns), *r = whisker_report_columns(&nr);
 	fprintf(f, "Output columns of bench (after file):\n");
-	cli_help_columns(f, t, nb);
+	cli_help_columns(f, b, nb);
 	fprintf(f, "Output columns of tow, the calibration record (after file; bench's, then):\n");
-	t = whisker_calib_columns(&n);
 	cli_help_columns(f, t + nb - 1, n - nb);
 	fprintf(f, "Output columns of apply (after file, with several FILEs):\n");
-	t = whisker_apply_columns(&n);
-	cli_help_columns(f, t, n);
+	cli_help_columns(f, a, na);
 	fprintf(f, "Output columns of report (one row per speed):\n");
-	t = whisker_report_speed_columns(&n);
-	cli_help_columns(f, t, n);
-	t = whisker_report_columns(&n);
-	cli_help_columns(f, t, n);
+	cli_help_columns(f, sp, ns);
+	cli_help_columns(f, r, nr);
 }
 
 static const char *const subcommands[] = { "bench", "tow", "apply", "report", NULL };
@@ -166,8 +163,10 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "%s needs a calibration record CAL (whisker-calib tow -o CAL)", o->cmd);
 	else if (!strcmp(o->cmd, "report") && c->nfiles > 1)
 		st = cli_bad(c, "report reads one calibration record; give --noise-file for a still-water record");
-	else if (!strcmp(o->cmd, "bench") && !c->preset && !cli_given(c, "follicle-length"))
-		st = cli_bad(c, "bench needs the follicle length l of C = slope/l: --follicle-length or --preset");
+	else if ((!strcmp(o->cmd, "bench") || (!strcmp(o->cmd, "tow") && (o->bench || cli_given(c, "calibration")))) &&
+	         !c->preset && !cli_given(c, "follicle-length"))
+		st = cli_bad(c, "%s needs the follicle length l of C = slope/l: --follicle-length or --preset",
+		             strcmp(o->cmd, "bench") ? "a calibration constant C" : "bench");
 	else if (o->bench && o->calf)
 		st = cli_bad(c, "give --bench or --calibration-file, not both");
 	return st ? cli_usage_fail(c, &c->err) : -1;
@@ -306,13 +305,11 @@ static int plot(options *o, const char *title, const bench_data *b, const tow_da
 		return cli_fail(&o->c, st, &err);
 	FILE *f = P.f;
 	size_t n = b ? b->log.n : t->n;
-	double lo = INFINITY, hi = -INFINITY;
+	double lo = b ? b->fit.angle_min : t->fit.U_lo, hi = b ? b->fit.angle_max : t->fit.U_hi;
 	fputs("$d << EOD\n", f);
 	for (size_t i = 0; i < n; i++) {
 		double x = b ? b->log.col[0][i] : t->U[i], y = b ? b->log.col[1][i] : t->v[i];
 		double r = b ? y - b->fit.v0 - b->fit.slope * x : t->res[i];
-		lo = fmin(lo, x);
-		hi = fmax(hi, x);
 		gp_num(f, x); fputc(' ', f); gp_num(f, y); fputc(' ', f); gp_num(f, r);
 		fprintf(f, " %d\n", b && b->ph && b->ph[i] == WHISKER_PHASE_UNLOAD ? 2 : 1);
 	}
@@ -513,6 +510,7 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 static whisker_status read_cal(options *o, whisker_design *d, whisker_calibration *cal, whisker_error *err)
 {
 	whisker_design_defaults(d);
+	whisker_error_clear(err);
 	whisker_status st = cli_apply_design(&o->c, d, NULL, err);
 	return st ? st : whisker_calibration_read(o->c.files[0], cal, err);
 }
@@ -529,7 +527,6 @@ static int run_apply(options *o)
 	char **files = o->c.nfiles > 1 ? o->c.files + 1 : stdin_only;
 	int nf = o->c.nfiles > 1 ? o->c.nfiles - 1 : 1;
 
-	whisker_error_clear(&err);
 	cli_layout_init(&L);
 	whisker_status st = read_cal(o, &d, &cal, &err);
 	double umin = o->thresh;
@@ -561,7 +558,6 @@ static int run_report(options *o)
 	cli_layout L;
 	size_t n;
 
-	whisker_error_clear(&err);
 	cli_layout_init(&L);
 	whisker_status st = read_cal(o, &d, &cal, &err);
 	whisker_report_defaults(&ro);

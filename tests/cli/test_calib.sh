@@ -125,6 +125,8 @@ expect_fail 65 "v" "bench: a voltage column in m/s (wrong dimension)" -- "$C" be
 sed '20s/,load,/,up,/;20s/,unload,/,up,/' "$DATA/bench-ef10.csv" >ph.csv
 expect_fail 65 'expected load or unload' "bench: bad phase cell" -- "$C" bench --preset EF10 ph.csv
 expect_fail 64 "follicle length" "bench: no follicle length" -- "$C" bench "$DATA/bench-ef10.csv"
+expect_fail 64 "follicle length" "tow --calibration: no follicle length" -- "$C" tow --calibration 25 "$DATA/tow-ef10.csv"
+expect_fail 64 "follicle length" "tow --bench: no follicle length" -- "$C" tow --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv"
 printf 'U,v\n0.5,0.05\n0.5,0.051\n0.5,0.0505\n' >one.csv
 expect_fail 1 "single speed" "tow: a single speed" -- "$C" tow one.csv
 printf 'U,v\n0.2,0.05\n0.8,0.051\n' >two.csv
