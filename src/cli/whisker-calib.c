@@ -381,6 +381,8 @@ static int run_fits(options *o, int tow)
 			st = whisker_fail(&err, WHISKER_EDATA, o->calf, 0, "C", "no calibration constant C in the record");
 		if (!st)
 			whisker_calibration_copy_bench(&base, &cf);
+		if (!st && isfinite(cf.follicle_length)) /* C l, the bench's slope, for cd_eff */
+			d.geom.ell = cf.follicle_length;
 	} else if (!st && tow && cli_given(&o->c, "calibration")) {
 		base.C = d.sens.C;
 		base.follicle_length = d.geom.ell;

@@ -43,6 +43,10 @@ within_u "$(csv_get cal.csv cd_eff)" 1.1998353 "$(csv_get cal.csv u_cd_eff)" 2.0
 is_rel "$(csv_get cal.csv a_pred)" "$(awk -v c="$(csv_get cal.csv C)" 'BEGIN { printf "%.17g", 1.0001372685408e-4 * c }')" 1e-9 "a_pred = eq 2 with the bench C"
 is_eq "$(csv_get cal.csv C)" "$(csv_get b.csv C)" "the record carries the bench C"
 is_eq "$(csv_get cal.csv speeds)" 10 "10 speeds, 30 runs: $(csv_get cal.csv runs)"
+# a bench record made with another l: cd_eff depends on the slope C l only
+"$C" bench --preset EF10 --follicle-length 20mm "$DATA/bench-ef10.csv" -o b20.csv 2>/dev/null
+"$C" tow --preset EF10 --calibration-file b20.csv --columns cd_eff "$DATA/tow-ef10.csv" >cf.csv 2>/dev/null
+is_rel "$(sed -n 2p cf.csv)" "$(csv_get cal.csv cd_eff)" 1e-5 "--calibration-file: cd_eff from the record's C l (l = 20 mm there)"
 # reversed flow: negative speeds are U|U| < 0
 "$G" tow a=3e-3 v0=0.05 nspeeds=6 repeats=2 reverse=1 seed=3 >rev.csv
 "$C" tow rev.csv >rv.csv 2>/dev/null
