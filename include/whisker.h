@@ -1180,6 +1180,9 @@ void whisker_temp_cleanup(void);
  * the normal quantile).  p in (0, 1).  NAN for bad arguments. */
 double whisker_t_quantile(double p, double dof);
 
+/* DC sensitivity dv/dU = 2 a |U| of v = v0 + a U|U| (sections 5.4, 6); the
+ * one home (whisker_target_value and the calibration report use it). */
+double whisker_sensitivity(double a, double U);
 /* Section 6: U_min = sqrt(dv/|a|) (dv the resolution, NAN: none) and
  * U_max = min(sqrt(theta_max stiff/load), sqrt((v_sat - v0)/a)), where
  * theta = load U^2/stiff (the model: load = moment per U^2, stiff = K;

@@ -96,6 +96,11 @@ double whisker_t_quantile(double p, double dof)
 /* Speed limits (model section 6), the one home                         */
 /* ------------------------------------------------------------------ */
 
+double whisker_sensitivity(double a, double U)
+{
+	return 2 * a * fabs(U); /* d(a U|U|)/dU */
+}
+
 void whisker_speed_limits(double a, double v0, double load, double stiff,
                           double theta_max, double v_sat, double dv,
                           double *umin, double *umax)
@@ -1748,7 +1753,7 @@ void whisker_calib_report_at(const whisker_report *r, double U,
 	double a = inv->a, Ug;
 
 	out->speed = U;
-	out->S = 2 * a * fabs(U);                                  /* dv/dU of a U|U| */
+	out->S = whisker_sensitivity(a, U);
 	out->u_S = isfinite(r->u_a) ? 2 * fabs(U) * r->u_a : NAN;
 	out->dU = U != 0 ? r->dv / (2 * fabs(a) * fabs(U)) : INFINITY; /* section 6 */
 	out->v = inv->v0 + a * U * fabs(U);

@@ -132,7 +132,7 @@ double whisker_target_value(const whisker_target *t, const whisker_prediction *p
 	case WHISKER_TARGET_FR: return p->has_fr ? p->fr : NAN;
 	case WHISKER_TARGET_FN: return p->fn;
 	case WHISKER_TARGET_FD: return p->has_fd ? p->fd : NAN;
-	case WHISKER_TARGET_SENS: return 2 * p->a * t->value2;   /* S = dv/dU = 2 a U */
+	case WHISKER_TARGET_SENS: return whisker_sensitivity(p->a, t->value2);   /* S = dv/dU = 2 a U */
 	case WHISKER_TARGET_UMAX:
 	case WHISKER_TARGET_RANGE: return p->umax;
 	}
