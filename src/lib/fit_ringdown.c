@@ -758,23 +758,62 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 	return st;
 }
 
-whisker_status whisker_fit_ringdown(const double *t, const double *y,
-                                    size_t n, const whisker_rd_opts *o_in,
-                                    whisker_rd_fit *r, whisker_error *err)
-{
-	whisker_rd_opts od;
-	const whisker_rd_opts *o = o_in;
-	unsigned char *clip = NULL;
-	whisker_status st = WHISKER_OK;
-	size_t nclip = 0;
-	int chi = 0, clo = 0;
+/* ------------------------------------------------------------------ */
+/* The phases of whisker_fit_ringdown                                   */
+/* ------------------------------------------------------------------ */
 
-	if (!o) {
-		whisker_rd_defaults(&od);
-		o = &od;
-	}
-	memset(r, 0, sizeof *r);
-	if (n < 16)
+#define RD_MIN_SAMPLES 16     /* samples a window or a free decay needs    */
+#define RD_CLIP_RUN 3         /* samples at an extreme that make it a clip  */
+#define RD_CLIP_EPS 1e-12     /* "at the extreme", relative to the range   */
+#define RD_TAIL_FRAC 0.75     /* the baseline is the median of the last    */
+                              /* quarter of the window                      */
+#define RD_NOISE_FLOOR 1e-9   /* noise floor relative to the range         */
+#define RD_GRID_MAX 8192      /* samples of the initial-estimate grids      */
+#define RD_GRID_NZ 16         /* zeta grid: RD_GRID_NZ points from ...      */
+#define RD_GRID_Z0 0.003      /* ... RD_GRID_Z0 to RD_GRID_Z0 * RD_GRID_ZR,  */
+#define RD_GRID_ZR 300.0      /* log-spaced, capped at RD_GRID_ZMAX         */
+#define RD_GRID_ZMAX 0.95
+#define RD_GRID_NW 6          /* wd grid: +-RD_GRID_NW steps of ...         */
+#define RD_GRID_DW 0.05       /* ... 5 % around the demodulated wd         */
+#define RD_CENSOR_RMS 3       /* model within 3 rms of a clip level: dropped */
+#define RD_WD_SE 3            /* wd resolved: wd > 3 standard errors        */
+#define RD_WD_SIGMA 0.2       /* and wd >= 0.2 sigma (not overdamped)       */
+#define RD_EXP_NOISE 5        /* log-envelope samples above 5 noise sd      */
+#define RD_EXP_DECAYS 3       /* default sigma: 3 e-folds over the window   */
+#define RD_EXP_NS 8           /* sigma grid: 2^(k/2), |k| <= RD_EXP_NS      */
+#define RD_PEAK_NOISE 3       /* a peak counts above 3 x residual rms       */
+#define RD_SCHANGE 0.2        /* sigma change along the record (W10) ...    */
+#define RD_SCHANGE_SE 3       /* ... beyond 20 % and 3 standard errors      */
+#define RD_R2_MIN 0.99        /* W10: R^2 below this                        */
+#define RD_PEAKS_MIN 5        /* W10: fewer ring-down peaks than this       */
+#define RD_FS_FD 20           /* W10: sampling below 20 fd                  */
+#define RD_ZETA_LOW 1e-3      /* W03: settling very long below this zeta    */
+#define RD_SETTLE 0.02        /* default settling fraction for ts_eps       */
+
+/* One fit's state, passed from phase to phase. */
+typedef struct {
+	const double *t, *y;
+	size_t n;
+	const whisker_rd_opts *o;
+	whisker_rd_fit *r;
+	size_t w0, w1;             /* window [w0, w1) of the input           */
+	double ymax, ymin, range;  /* extremes of the window                 */
+	unsigned char *clip;       /* excluded samples (NULL: none)          */
+	int chi, clo;              /* the top or the bottom is clipped       */
+	size_t ia_max;             /* the largest excursion                   */
+	double base, noise;        /* tail median; noise standard deviation  */
+	double w;                  /* spectral estimate of wd, rad/s         */
+	rd_prob P;
+	double p[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], F;
+	int oscillating;
+	double cov[FIT_MAXP * FIT_MAXP];
+} rd_fit;
+
+/* Finite samples, strictly increasing time. */
+static whisker_status rd_check_input(const double *t, const double *y, size_t n,
+                                     whisker_error *err)
+{
+	if (n < RD_MIN_SAMPLES)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "ring-down has %zu samples; at least 16 are needed", n);
 	for (size_t i = 0; i < n; i++) {
@@ -789,313 +828,484 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 			                    "time is not strictly increasing (t = %s after %s)", a, b);
 		}
 	}
-	/* window from the options */
-	size_t w0 = 0, w1 = n;
+	return WHISKER_OK;
+}
+
+/* Window from the options, and its extremes. */
+static whisker_status rd_window(rd_fit *C, whisker_error *err)
+{
+	const whisker_rd_opts *o = C->o;
+	const double *t = C->t, *y = C->y;
+	size_t n = C->n;
+
+	C->w0 = 0;
+	C->w1 = n;
 	if (isfinite(o->t_from))
-		w0 = lower_index(t, n, o->t_from);
+		C->w0 = lower_index(t, n, o->t_from);
 	if (isfinite(o->t_to))
-		w1 = lower_index(t, n, o->t_to + 1e-12 * fabs(o->t_to));
-	if (w1 < w0 + 16)
+		C->w1 = lower_index(t, n, o->t_to + 1e-12 * fabs(o->t_to));
+	if (C->w1 < C->w0 + RD_MIN_SAMPLES)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "the window from %g s to %g s holds fewer than 16 samples",
 		                    isfinite(o->t_from) ? o->t_from : t[0],
 		                    isfinite(o->t_to) ? o->t_to : t[n - 1]);
-
-	/* clipped flat tops: >= 3 samples exactly at the record's max or min */
-	double ymax = y[w0], ymin = y[w0];
-	for (size_t i = w0; i < w1; i++) {
-		if (y[i] > ymax)
-			ymax = y[i];
-		if (y[i] < ymin)
-			ymin = y[i];
+	C->ymax = C->ymin = y[C->w0];
+	for (size_t i = C->w0; i < C->w1; i++) {
+		if (y[i] > C->ymax)
+			C->ymax = y[i];
+		if (y[i] < C->ymin)
+			C->ymin = y[i];
 	}
-	double range = ymax - ymin;
-	if (!(range > 0))
+	C->range = C->ymax - C->ymin;
+	if (!(C->range > 0))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "the signal is constant: no ring-down");
-	if (o->detect_clip) {
-		double eps = 1e-12 * range;
-		size_t nhi = 0, nlo = 0;
-		for (size_t i = w0; i < w1; i++) {
-			nhi += y[i] >= ymax - eps;
-			nlo += y[i] <= ymin + eps;
-		}
-		chi = nhi >= 3;
-		clo = nlo >= 3;
-		if (chi || clo) {
-			clip = calloc(n, 1);
-			if (!clip)
-				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-			for (size_t i = w0; i < w1; i++)
-				if ((chi && y[i] >= ymax - eps) || (clo && y[i] <= ymin + eps)) {
-					clip[i] = 1;
-					nclip++;
-				}
-		}
+	return WHISKER_OK;
+}
+
+/* Clipped flat tops: >= RD_CLIP_RUN samples exactly at the window's max
+ * or min are excluded. */
+static whisker_status rd_clipping(rd_fit *C, whisker_error *err)
+{
+	const double *y = C->y;
+	if (!C->o->detect_clip)
+		return WHISKER_OK;
+	double eps = RD_CLIP_EPS * C->range;
+	size_t nhi = 0, nlo = 0;
+	for (size_t i = C->w0; i < C->w1; i++) {
+		nhi += y[i] >= C->ymax - eps;
+		nlo += y[i] <= C->ymin + eps;
 	}
+	C->chi = nhi >= RD_CLIP_RUN;
+	C->clo = nlo >= RD_CLIP_RUN;
+	if (!C->chi && !C->clo)
+		return WHISKER_OK;
+	C->clip = calloc(C->n, 1);
+	if (!C->clip)
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	for (size_t i = C->w0; i < C->w1; i++)
+		if ((C->chi && y[i] >= C->ymax - eps) || (C->clo && y[i] <= C->ymin + eps))
+			C->clip[i] = 1;
+	return WHISKER_OK;
+}
 
-	rd_prob P;
-	memset(&P, 0, sizeof P);
-	P.t = t; P.y = y; P.clip = clip; P.q = 1; P.drift = o->drift != 0;
+/* Free decay: from the largest excursion from the baseline (the tail
+ * median), unless --from was given; then the sampling grid, the noise
+ * and the spectral estimate of wd; a clipped first peak moves the start
+ * past its clipped run. */
+static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
+{
+	const whisker_rd_opts *o = C->o;
+	const double *t = C->t, *y = C->y;
+	size_t w0 = C->w0, w1 = C->w1;
+	rd_prob *P = &C->P;
+	whisker_status st;
 
-	/* free decay: from the largest excursion from the baseline (the tail
-	 * median), unless --from was given */
-	double base = median_of(y, clip, w0 + (w1 - w0) * 3 / 4, w1);
-	if (!isfinite(base))
-		base = median_of(y, NULL, w0, w1);
-	size_t ia = w0, ia_max;
+	memset(P, 0, sizeof *P);
+	P->t = t; P->y = y; P->clip = C->clip; P->q = 1; P->drift = o->drift != 0;
+	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC), w1);
+	if (!isfinite(C->base))
+		C->base = median_of(y, NULL, w0, w1);
+	size_t ia = w0;
 	if (!isfinite(o->t_from)) {
 		double big = -1;
 		for (size_t i = w0; i < w1; i++) {
-			double e = fabs(y[i] - base);
+			double e = fabs(y[i] - C->base);
 			if (e > big) {
 				big = e;
 				ia = i;
 			}
 		}
 	}
-	ia_max = ia;
+	C->ia_max = ia;
 	/* the largest excursion was selected for its noise: start after it */
 	if (!isfinite(o->t_from) && ia + 1 < w1)
 		ia++;
-	P.i0 = ia; P.i1 = w1; P.t0 = t[ia];
-	if (P.i1 < P.i0 + 16) {
-		free(clip);
+	P->i0 = ia; P->i1 = w1; P->t0 = t[ia];
+	if (P->i1 < P->i0 + RD_MIN_SAMPLES)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "the free decay after the largest excursion (t = %g s) holds fewer than 16 samples",
 		                    t[ia]);
-	}
 	/* uniform time grid? */
-	size_t m = P.i1 - P.i0;
-	P.dt = (t[P.i1 - 1] - t[P.i0]) / (double)(m - 1);
-	P.uniform = 1;
-	for (size_t i = P.i0; i < P.i1; i++)
-		if (fabs(t[i] - (t[P.i0] + (double)(i - P.i0) * P.dt)) > 1e-6 * P.dt) {
-			P.uniform = 0;
+	size_t m = P->i1 - P->i0;
+	P->dt = (t[P->i1 - 1] - t[P->i0]) / (double)(m - 1);
+	P->uniform = 1;
+	for (size_t i = P->i0; i < P->i1; i++)
+		if (fabs(t[i] - (t[P->i0] + (double)(i - P->i0) * P->dt)) > 1e-6 * P->dt) {
+			P->uniform = 0;
 			break;
 		}
-	r->uniform = P.uniform;
-	r->fs = 1 / P.dt;
+	C->r->uniform = P->uniform;
+	C->r->fs = 1 / P->dt;
 
-	double noise = noise_of(y, P.i0 + m / 2, P.i1);
-	if (!(noise > 0))
-		noise = 1e-9 * range;
+	C->noise = noise_of(y, P->i0 + m / 2, P->i1);
+	if (!(C->noise > 0))
+		C->noise = RD_NOISE_FLOOR * C->range;
 
 	/* omega_d from the spectrum */
-	double w = spectrum_peak(&P, base, &st);
-	if (st) {
-		free(clip);
+	C->w = spectrum_peak(P, C->base, &st);
+	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
-	}
 	/* a clipped first peak: start after the clipped run around it */
-	if (clip && clip[ia_max] && w > 0 && !isfinite(o->t_from)) {
-		double half = M_PI / w;
-		size_t last = ia_max;
-		for (size_t i = ia_max; i < w1 && t[i] - t[ia_max] <= half; i++)
-			if (clip[i])
+	if (C->clip && C->clip[C->ia_max] && C->w > 0 && !isfinite(o->t_from)) {
+		double half = M_PI / C->w;
+		size_t last = C->ia_max;
+		for (size_t i = C->ia_max; i < w1 && t[i] - t[C->ia_max] <= half; i++)
+			if (C->clip[i])
 				last = i;
-		P.i0 = last + 1;
-		P.t0 = t[P.i0];
-		if (P.i1 < P.i0 + 16) {
-			free(clip);
+		P->i0 = last + 1;
+		P->t0 = t[P->i0];
+		if (P->i1 < P->i0 + RD_MIN_SAMPLES)
 			return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 			                    "too few samples after the clipped peak");
-		}
-		m = P.i1 - P.i0;
 	}
+	return WHISKER_OK;
+}
 
-	double p[FIT_MAXP] = { 0 }, H[FIT_MAXP * FIT_MAXP], F = 0;
-	int oscillating = w > 0;
-	double sg = NAN;
+/* A subsample of the free decay for the initial-estimate grids. */
+static rd_prob grid_problem(const rd_prob *P)
+{
+	rd_prob S = *P;
+	size_t m = P->i1 - P->i0;
+	S.q = m > RD_GRID_MAX ? m / RD_GRID_MAX : 1;
+	return S;
+}
 
-	if (oscillating) {
-		/* refine w and sigma by demodulation (two passes) */
-		double us = 0, dw = 0, s1 = NAN;
-		for (int it = 0; it < 2; it++) {
-			rd_demod D;
-			if (demodulate(&P, w, base, 0, noise, &D) < 0) {
-				free(clip);
-				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-			}
-			int nb = demod_slopes(&D, 0, D.n, &s1, &us, &dw);
-			demod_free(&D);
-			if (nb < 3)
-				break;
-			w += dw;
-			sg = s1;
+/* Oscillating model, initial estimate: wd and sigma by demodulation (two
+ * passes), else the best of a (zeta, wd) grid; linear parameters by least
+ * squares.  Returns -1 when the linear solve fails. */
+static int rd_estimate_osc(rd_fit *C, whisker_status *st)
+{
+	rd_prob *P = &C->P;
+	double w = C->w, sg = NAN;
+	double us = 0, dw = 0, s1 = NAN;
+
+	*st = WHISKER_OK;
+	for (int it = 0; it < 2; it++) {
+		rd_demod D;
+		if (demodulate(P, w, C->base, 0, C->noise, &D) < 0) {
+			*st = WHISKER_ENOMEM;
+			return -1;
 		}
-		P.expo = 0;
-		P.np = P.drift ? 6 : 5;
-		/* sigma unknown (heavy damping, short record): best of a grid */
-		rd_prob S = P;
-		S.q = m > 8192 ? m / 8192 : 1;
-		if (!(sg > 0) || !isfinite(sg)) {
-			double best = HUGE_VAL, bw = w, bs = 0;
-			for (int iz = 0; iz < 16; iz++) {
-				double z = 0.003 * pow(300.0, iz / 15.0);
-				if (z >= 0.95)
-					z = 0.95;
-				for (int iw = -6; iw <= 6; iw++) {
-					double ww = w * (1 + 0.05 * iw);
-					double q[FIT_MAXP] = { 0 };
-					q[PS] = z * ww / sqrt(1 - z * z);
-					q[PW] = ww;
-					double f = rd_linear(&S, q);
-					if (f < best) {
-						best = f;
-						bw = ww;
-						bs = q[PS];
-					}
-				}
-			}
-			w = bw;
-			sg = bs;
-		}
-		p[PS] = sg;
-		p[PW] = w;
-		if (rd_linear(&S, p) == HUGE_VAL) {
-			oscillating = 0;
-		} else {
-			whisker_error e2;
-			whisker_error_clear(&e2);
-			st = fit_stage(&P, p, o, H, &F, r, &e2);
-			if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
-				if (err)
-					*err = e2;
-				free(clip);
-				return st;
-			}
-			if (st == WHISKER_OK && clip) {
-				/* censoring: samples whose model value lies within 3 rms of
-				 * the clip level were kept only because noise pulled them
-				 * below it; drop them too and refit */
-				double rms = sqrt(2 * F / (double)P.nobs), tmp[FIT_MAXP];
-				size_t added = 0;
-				memcpy(tmp, p, sizeof tmp);
-				for (size_t i = P.i0; i < P.i1; i++) {
-					if (clip[i])
-						continue;
-					double tau = t[i] - P.t0;
-					double mv = exp(-p[PS] * tau) * (p[PA] * cos(p[PW] * tau) + p[PB] * sin(p[PW] * tau)) +
-					            p[PC] + (P.drift ? p[PD] * tau : 0);
-					if ((chi && mv >= ymax - 3 * rms) || (clo && mv <= ymin + 3 * rms)) {
-						clip[i] = 2;
-						added++;
-					}
-				}
-				if (added)
-					st = fit_stage(&P, p, o, H, &F, r, &e2);
-			}
-			if (st == WHISKER_OK) {
-				if (p[PW] < 0) {
-					p[PW] = -p[PW];
-					p[PB] = -p[PB];
-				}
-				/* oscillation resolved? sigma > 0, wd determined, and at
-				 * least a half cycle inside the fitted window */
-				double inv[FIT_MAXP * FIT_MAXP];
-				double uw = fit_spd_inverse(H, P.np, inv) ? INFINITY :
-				            sqrt(inv[PW * P.np + PW] * 2 * F / (double)(P.nobs - (size_t)P.np));
-				double span = t[P.i1 - 1] - P.t0;
-				if (!(p[PS] > 0) || !(p[PW] > 3 * uw) || p[PW] * span < M_PI ||
-				    p[PW] < 0.2 * p[PS])
-					st = WHISKER_ENOSOLUTION;
-			}
-			if (st != WHISKER_OK) {
-				if (!o->allow_exponential) {
-					free(clip);
-					return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-					                    "the record does not oscillate (overdamped, or no free decay)%s%s",
-					                    e2.msg[0] ? ": " : "", e2.msg);
-				}
-				oscillating = 0;
-			}
-		}
-	} else if (!o->allow_exponential) {
-		free(clip);
-		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                    "the record does not oscillate: no spectral peak above DC");
+		int nb = demod_slopes(&D, 0, D.n, &s1, &us, &dw);
+		demod_free(&D);
+		if (nb < 3)
+			break;
+		w += dw;
+		sg = s1;
 	}
-
-	if (!oscillating) {
-		/* exponential model: sigma from ln|y - base| against time */
-		P.expo = 1;
-		P.np = P.drift ? 4 : 3;
-		double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
-		for (size_t i = P.i0; i < P.i1; i++) {
-			double e = fabs(y[i] - base);
-			if ((clip && clip[i]) || e < 5 * noise)
-				continue;
-			double tau = t[i] - P.t0, l = log(e);
-			sx += tau; sy += l; sxx += tau * tau; sxy += tau * l; cnt++;
-		}
-		double den = cnt * sxx - sx * sx;
-		sg = (cnt >= 3 && den > 0) ? -(cnt * sxy - sx * sy) / den : NAN;
-		if (!(sg > 0))
-			sg = 3 / (t[P.i1 - 1] - P.t0);
-		double best = HUGE_VAL, bs = sg;
-		rd_prob S = P;
-		S.q = m > 8192 ? m / 8192 : 1;
-		for (int k = -8; k <= 8; k++) {
-			double q[FIT_MAXP] = { 0 };
-			q[ES] = sg * pow(2.0, k / 2.0);
-			double f = rd_linear(&S, q);
-			if (f < best) {
-				best = f;
-				bs = q[ES];
+	P->expo = 0;
+	P->np = P->drift ? 6 : 5;
+	/* sigma unknown (heavy damping, short record): best of a grid */
+	rd_prob S = grid_problem(P);
+	if (!(sg > 0) || !isfinite(sg)) {
+		double best = HUGE_VAL, bw = w, bs = 0;
+		for (int iz = 0; iz < RD_GRID_NZ; iz++) {
+			double z = RD_GRID_Z0 * pow(RD_GRID_ZR, iz / (RD_GRID_NZ - 1.0));
+			if (z >= RD_GRID_ZMAX)
+				z = RD_GRID_ZMAX;
+			for (int iw = -RD_GRID_NW; iw <= RD_GRID_NW; iw++) {
+				double ww = w * (1 + RD_GRID_DW * iw);
+				double q[FIT_MAXP] = { 0 };
+				q[PS] = z * ww / sqrt(1 - z * z);
+				q[PW] = ww;
+				double f = rd_linear(&S, q);
+				if (f < best) {
+					best = f;
+					bw = ww;
+					bs = q[PS];
+				}
 			}
 		}
-		memset(p, 0, sizeof p);
-		p[ES] = bs;
-		rd_linear(&S, p);
-		st = fit_stage(&P, p, o, H, &F, r, err);
-		if (st) {
-			free(clip);
-			return st;
+		w = bw;
+		sg = bs;
+	}
+	C->p[PS] = sg;
+	C->p[PW] = w;
+	return rd_linear(&S, C->p) == HUGE_VAL ? -1 : 0;
+}
+
+/* Censoring: samples whose model value lies within RD_CENSOR_RMS rms of
+ * the clip level were kept only because noise pulled them below it;
+ * drop them too.  Returns how many were dropped. */
+static size_t rd_censor(rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	const double *p = C->p, *t = C->t;
+	double rms = sqrt(2 * C->F / (double)P->nobs);
+	size_t added = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		if (C->clip[i])
+			continue;
+		double tau = t[i] - P->t0;
+		double mv = exp(-p[PS] * tau) * (p[PA] * cos(p[PW] * tau) + p[PB] * sin(p[PW] * tau)) +
+		            p[PC] + (P->drift ? p[PD] * tau : 0);
+		if ((C->chi && mv >= C->ymax - RD_CENSOR_RMS * rms) ||
+		    (C->clo && mv <= C->ymin + RD_CENSOR_RMS * rms)) {
+			C->clip[i] = 2;
+			added++;
 		}
-		if (!(p[ES] > 0)) {
-			free(clip);
+	}
+	return added;
+}
+
+/* Oscillation resolved?  sigma > 0, wd determined, at least a half cycle
+ * inside the fitted window, and not overdamped. */
+static int rd_resolved(const rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	const double *p = C->p;
+	double inv[FIT_MAXP * FIT_MAXP];
+	double uw = fit_spd_inverse(C->H, P->np, inv) ? INFINITY :
+	            sqrt(inv[PW * P->np + PW] * 2 * C->F / (double)(P->nobs - (size_t)P->np));
+	double span = C->t[P->i1 - 1] - P->t0;
+	return p[PS] > 0 && p[PW] > RD_WD_SE * uw && p[PW] * span >= M_PI &&
+	       p[PW] >= RD_WD_SIGMA * p[PS];
+}
+
+/* Oscillating model, refinement.  Sets C->oscillating; a failure that
+ * only says "not an oscillation" leaves the exponential model to try
+ * (or fails when it is not allowed). */
+static whisker_status rd_refine_osc(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	whisker_error e2;
+	whisker_status st;
+
+	whisker_error_clear(&e2);
+	st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, &e2);
+	if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+		if (err)
+			*err = e2;
+		return st;
+	}
+	if (st == WHISKER_OK && C->clip && rd_censor(C))
+		st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, &e2);
+	if (st == WHISKER_OK) {
+		if (C->p[PW] < 0) {
+			C->p[PW] = -C->p[PW];
+			C->p[PB] = -C->p[PB];
+		}
+		if (!rd_resolved(C))
+			st = WHISKER_ENOSOLUTION;
+	}
+	if (st != WHISKER_OK) {
+		if (!C->o->allow_exponential)
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-			                    "the record neither oscillates nor decays (fitted rate %g 1/s)",
-			                    p[ES]);
+			                    "the record does not oscillate (overdamped, or no free decay)%s%s",
+			                    e2.msg[0] ? ": " : "", e2.msg);
+		C->oscillating = 0;
+	}
+	return WHISKER_OK;
+}
+
+/* Exponential model: sigma from ln|y - base| against time, the best of
+ * a grid around it, then the full fit. */
+static whisker_status rd_fit_exponential(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y;
+	whisker_status st;
+
+	P->expo = 1;
+	P->np = P->drift ? 4 : 3;
+	double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		double e = fabs(y[i] - C->base);
+		if ((C->clip && C->clip[i]) || e < RD_EXP_NOISE * C->noise)
+			continue;
+		double tau = t[i] - P->t0, l = log(e);
+		sx += tau; sy += l; sxx += tau * tau; sxy += tau * l; cnt++;
+	}
+	double den = cnt * sxx - sx * sx;
+	double sg = (cnt >= 3 && den > 0) ? -(cnt * sxy - sx * sy) / den : NAN;
+	if (!(sg > 0))
+		sg = RD_EXP_DECAYS / (t[P->i1 - 1] - P->t0);
+	double best = HUGE_VAL, bs = sg;
+	rd_prob S = grid_problem(P);
+	for (int k = -RD_EXP_NS; k <= RD_EXP_NS; k++) {
+		double q[FIT_MAXP] = { 0 };
+		q[ES] = sg * pow(2.0, k / 2.0);
+		double f = rd_linear(&S, q);
+		if (f < best) {
+			best = f;
+			bs = q[ES];
 		}
 	}
+	memset(C->p, 0, sizeof C->p);
+	C->p[ES] = bs;
+	rd_linear(&S, C->p);
+	st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+	if (st)
+		return st;
+	if (!(C->p[ES] > 0))
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "the record neither oscillates nor decays (fitted rate %g 1/s)",
+		                    C->p[ES]);
+	return WHISKER_OK;
+}
 
-	/* covariance s^2 (J^T J)^-1 */
-	int np = P.np;
-	double cov[FIT_MAXP * FIT_MAXP];
-	size_t dof = P.nobs - (size_t)np;
-	double s2 = 2 * F / (double)dof;
-	if (fit_spd_inverse(H, np, cov)) {
-		free(clip);
+/* Covariance s^2 (J^T J)^-1 at the optimum. */
+static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
+{
+	int np = C->P.np;
+	size_t dof = C->P.nobs - (size_t)np;
+	double s2 = 2 * C->F / (double)dof;
+	if (fit_spd_inverse(C->H, np, C->cov))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "ring-down fit: singular covariance");
-	}
 	for (int j = 0; j < np * np; j++)
-		cov[j] *= s2;
-#define SE(j) sqrt(cov[(j) * np + (j)])
+		C->cov[j] *= s2;
+	return WHISKER_OK;
+}
 
-	r->model = oscillating ? WHISKER_RD_OSCILLATING : WHISKER_RD_EXPONENTIAL;
+/* What the window holds: samples, clipped ones, residual rms, R^2. */
+static void rd_window_stats(const rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	whisker_rd_fit *r = C->r;
+	const double *y = C->y;
+
+	r->model = C->oscillating ? WHISKER_RD_OSCILLATING : WHISKER_RD_EXPONENTIAL;
 	r->n_clipped = 0;
-	for (size_t i = P.i0; clip && i < P.i1; i++)
-		r->n_clipped += clip[i] != 0;
-	r->i0 = P.i0; r->i1 = P.i1; r->n_used = P.nobs;
-	r->t0 = P.t0; r->t1 = t[P.i1 - 1];
-	r->rms = sqrt(2 * F / (double)P.nobs);
-	{
-		/* one pass, shifted by the fitted offset for accuracy */
-		double y0 = oscillating ? p[PC] : p[EC], sum = 0, ss = 0;
-		for (size_t i = P.i0; i < P.i1; i++)
-			if (!(clip && clip[i])) {
-				double e = y[i] - y0;
-				sum += e;
-				ss += e * e;
-			}
-		ss -= sum * sum / (double)P.nobs;
-		r->r2 = ss > 0 ? 1 - 2 * F / ss : NAN;
+	for (size_t i = P->i0; C->clip && i < P->i1; i++)
+		r->n_clipped += C->clip[i] != 0;
+	r->i0 = P->i0; r->i1 = P->i1; r->n_used = P->nobs;
+	r->t0 = P->t0; r->t1 = C->t[P->i1 - 1];
+	r->rms = sqrt(2 * C->F / (double)P->nobs);
+	/* one pass, shifted by the fitted offset for accuracy */
+	double y0 = C->oscillating ? C->p[PC] : C->p[EC], sum = 0, ss = 0;
+	for (size_t i = P->i0; i < P->i1; i++)
+		if (!(C->clip && C->clip[i])) {
+			double e = y[i] - y0;
+			sum += e;
+			ss += e * e;
+		}
+	ss -= sum * sum / (double)P->nobs;
+	r->r2 = ss > 0 ? 1 - 2 * C->F / ss : NAN;
+}
+
+/* Sigma drift along the record (nonlinear damping): demodulated envelope
+ * slopes of the first and second half of the cycles (W10). */
+static void rd_sigma_change(const rd_fit *C)
+{
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p;
+	double s_a, u_a, s_b, u_b, dw;
+	rd_demod D;
+	int na = 0, nb = 0;
+
+	if (demodulate(&C->P, r->wd, p[PC], C->P.drift ? p[PD] : 0, r->rms, &D) > 0) {
+		na = demod_slopes(&D, 0, D.n / 2, &s_a, &u_a, &dw);
+		nb = demod_slopes(&D, D.n / 2, D.n, &s_b, &u_b, &dw);
 	}
-	r->J = o->J; r->u_J = isfinite(o->u_J) ? o->u_J : 0;
+	demod_free(&D);
+	if (na >= 3 && nb >= 3) {
+		r->sigma_change = (s_b - s_a) / r->sigma;
+		if (fabs(r->sigma_change) > RD_SCHANGE &&
+		    fabs(s_b - s_a) > RD_SCHANGE_SE * hypot(u_a, u_b))
+			whisker_warn(&r->warn, WHISKER_W10, 0,
+			             "sigma changes by %.0f %% along the record (nonlinear damping?): do not trust the fit",
+			             100 * r->sigma_change);
+	}
+}
+
+/* Oscillating model: the fitted parameters and what follows from them
+ * (MODEL.md eq 8 check (d)), with first-order uncertainties. */
+static void rd_derived_osc(const rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p, *cov = C->cov;
+	int np = C->P.np;
 	double Kst = o->K, uK = isfinite(o->u_K) ? o->u_K : 0;
+#define SE(j) sqrt(cov[(j) * np + (j)])
+	double a = p[PA], b = p[PB], A = hypot(a, b);
+	double c_ab = cov[PA * np + PB];
+	r->amp = A;
+	r->u_amp = sqrt((a * a * cov[PA * np + PA] + 2 * a * b * c_ab +
+	                 b * b * cov[PB * np + PB])) / A;
+	r->phase = atan2(-b, a);
+	r->u_phase = sqrt(b * b * cov[PA * np + PA] - 2 * a * b * c_ab +
+	                  a * a * cov[PB * np + PB]) / (A * A);
+	r->sigma = p[PS]; r->u_sigma = SE(PS);
+	r->wd = p[PW]; r->u_wd = SE(PW);
+	r->offset = p[PC]; r->u_offset = SE(PC);
+	r->drift = C->P.drift ? p[PD] : 0;
+	r->u_drift = C->P.drift ? SE(PD) : 0;
+#undef SE
+	double Cv[3] = { cov[PS * np + PS], cov[PS * np + PW], cov[PW * np + PW] };
+	memcpy(r->cov_sw, Cv, sizeof Cv);
+	double s = r->sigma, wd = r->wd, wn2 = s * s + wd * wd, wn = sqrt(wn2);
+	/* MODEL.md eq 8 check (d): wn^2 = wd^2 + sigma^2, zeta = sigma/wn */
+	r->fd = wd / (2 * M_PI); r->u_fd = r->u_wd / (2 * M_PI);
+	r->wn = wn; r->fn = wn / (2 * M_PI);
+	r->u_fn = sqrt(var2(s / wn, wd / wn, Cv)) / (2 * M_PI);
+	r->zeta = s / wn;
+	r->u_zeta = sqrt(var2(wd * wd / (wn2 * wn), -s * wd / (wn2 * wn), Cv));
+	r->Q = wn / (2 * s);
+	r->u_Q = r->u_zeta / (2 * r->zeta * r->zeta);
+	/* log decrement between same-sign peaks: 2 pi sigma/wd */
+	r->logdec = 2 * M_PI * s / wd;
+	r->u_logdec = sqrt(var2(2 * M_PI / wd, -2 * M_PI * s / (wd * wd), Cv));
+	if (isfinite(o->J)) {
+		double J = o->J, uJ = r->u_J;
+		r->B = 2 * J * s;
+		r->u_B = sqrt(4 * s * s * uJ * uJ + 4 * J * J * Cv[0]);
+		r->b1 = r->B - o->b2ell2;
+		r->u_b1 = r->u_B;
+		r->K_dyn = J * wn2;
+		r->u_K_dyn = sqrt(var2(2 * J * s, 2 * J * wd, Cv) + wn2 * wn2 * uJ * uJ);
+	}
+	if (isfinite(Kst)) {
+		double w4 = wn2 * wn2;
+		r->J_eff = Kst / wn2;
+		r->u_J_eff = sqrt(var2(-2 * Kst * s / w4, -2 * Kst * wd / w4, Cv) +
+		                  uK * uK / w4);
+		r->B_K = 2 * Kst * s / wn2;
+		r->u_B_K = sqrt(var2(2 * Kst * (wd * wd - s * s) / w4,
+		                     -4 * Kst * s * wd / w4, Cv) +
+		                4 * s * s / w4 * uK * uK);
+	}
+	/* cycles and peaks above the noise (RD_PEAK_NOISE x residual rms) */
+	double tsig = C->t[C->P.i1 - 1] - C->P.t0;
+	if (A > RD_PEAK_NOISE * r->rms)
+		tsig = fmin(tsig, log(A / (RD_PEAK_NOISE * r->rms)) / s);
+	else
+		tsig = 0;
+	r->cycles = tsig * r->fd;
+	r->peaks = (int)floor(2 * r->cycles) + (tsig > 0);
+	rd_sigma_change(C);
+}
+
+/* Exponential model: amplitude, rate, offset, drift. */
+static void rd_derived_exp(const rd_fit *C)
+{
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p, *cov = C->cov;
+	int np = C->P.np;
+#define SE(j) sqrt(cov[(j) * np + (j)])
+	r->amp = p[EA]; r->u_amp = SE(EA);
+	r->sigma = p[ES]; r->u_sigma = SE(ES);
+	r->offset = p[EC]; r->u_offset = SE(EC);
+	r->drift = C->P.drift ? p[ED] : 0;
+	r->u_drift = C->P.drift ? SE(ED) : 0;
+#undef SE
+	r->cov_sw[0] = cov[ES * np + ES];
+	r->peaks = 0;
+	r->cycles = 0;
+	whisker_warn(&r->warn, WHISKER_W03, 1,
+	             "the record does not oscillate: exponential decay fitted (sigma = %.4g 1/s); overdamped or unresolved, so fd, zeta, B and the log decrement are not determined",
+	             r->sigma);
+}
+
+/* Derived values of either model, and the settling times. */
+static void rd_derived(const rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+
+	r->J = o->J; r->u_J = isfinite(o->u_J) ? o->u_J : 0;
 	r->fd = r->u_fd = r->wn = r->fn = r->u_fn = r->zeta = r->u_zeta = NAN;
 	r->Q = r->u_Q = r->logdec = r->u_logdec = r->wd = r->u_wd = NAN;
 	r->phase = r->u_phase = NAN;
@@ -1103,135 +1313,116 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	r->J_eff = r->u_J_eff = r->B_K = r->u_B_K = NAN;
 	r->sigma_change = NAN;
 	r->cycles = NAN;
-
-	if (oscillating) {
-		double a = p[PA], b = p[PB], A = hypot(a, b);
-		double c_ab = cov[PA * np + PB];
-		r->amp = A;
-		r->u_amp = sqrt((a * a * cov[PA * np + PA] + 2 * a * b * c_ab +
-		                 b * b * cov[PB * np + PB])) / A;
-		r->phase = atan2(-b, a);
-		r->u_phase = sqrt(b * b * cov[PA * np + PA] - 2 * a * b * c_ab +
-		                  a * a * cov[PB * np + PB]) / (A * A);
-		r->sigma = p[PS]; r->u_sigma = SE(PS);
-		r->wd = p[PW]; r->u_wd = SE(PW);
-		r->offset = p[PC]; r->u_offset = SE(PC);
-		r->drift = P.drift ? p[PD] : 0;
-		r->u_drift = P.drift ? SE(PD) : 0;
-		double C[3] = { cov[PS * np + PS], cov[PS * np + PW], cov[PW * np + PW] };
-		memcpy(r->cov_sw, C, sizeof C);
-		double s = r->sigma, wd = r->wd, wn2 = s * s + wd * wd, wn = sqrt(wn2);
-		/* MODEL.md eq 8 check (d): wn^2 = wd^2 + sigma^2, zeta = sigma/wn */
-		r->fd = wd / (2 * M_PI); r->u_fd = r->u_wd / (2 * M_PI);
-		r->wn = wn; r->fn = wn / (2 * M_PI);
-		r->u_fn = sqrt(var2(s / wn, wd / wn, C)) / (2 * M_PI);
-		r->zeta = s / wn;
-		r->u_zeta = sqrt(var2(wd * wd / (wn2 * wn), -s * wd / (wn2 * wn), C));
-		r->Q = wn / (2 * s);
-		r->u_Q = r->u_zeta / (2 * r->zeta * r->zeta);
-		/* log decrement between same-sign peaks: 2 pi sigma/wd */
-		r->logdec = 2 * M_PI * s / wd;
-		r->u_logdec = sqrt(var2(2 * M_PI / wd, -2 * M_PI * s / (wd * wd), C));
-		if (isfinite(o->J)) {
-			double J = o->J, uJ = r->u_J;
-			r->B = 2 * J * s;
-			r->u_B = sqrt(4 * s * s * uJ * uJ + 4 * J * J * C[0]);
-			r->b1 = r->B - o->b2ell2;
-			r->u_b1 = r->u_B;
-			r->K_dyn = J * wn2;
-			r->u_K_dyn = sqrt(var2(2 * J * s, 2 * J * wd, C) + wn2 * wn2 * uJ * uJ);
-		}
-		if (isfinite(Kst)) {
-			double w4 = wn2 * wn2;
-			r->J_eff = Kst / wn2;
-			r->u_J_eff = sqrt(var2(-2 * Kst * s / w4, -2 * Kst * wd / w4, C) +
-			                  uK * uK / w4);
-			r->B_K = 2 * Kst * s / wn2;
-			r->u_B_K = sqrt(var2(2 * Kst * (wd * wd - s * s) / w4,
-			                     -4 * Kst * s * wd / w4, C) +
-			                4 * s * s / w4 * uK * uK);
-		}
-		/* cycles and peaks above the noise (3 x residual rms) */
-		double tsig = t[P.i1 - 1] - P.t0;
-		if (A > 3 * r->rms)
-			tsig = fmin(tsig, log(A / (3 * r->rms)) / s);
-		else
-			tsig = 0;
-		r->cycles = tsig * r->fd;
-		r->peaks = (int)floor(2 * r->cycles) + (tsig > 0);
-		/* sigma drift along the record (nonlinear damping): demodulated
-		 * envelope slopes of the first and second half of the cycles */
-		double s_a, u_a, s_b, u_b, dw;
-		double rest_c = p[PC], rest_d = P.drift ? p[PD] : 0;
-		double nz = r->rms;
-		rd_demod D;
-		int na = 0, nbk = 0;
-		if (demodulate(&P, wd, rest_c, rest_d, nz, &D) > 0) {
-			na = demod_slopes(&D, 0, D.n / 2, &s_a, &u_a, &dw);
-			nbk = demod_slopes(&D, D.n / 2, D.n, &s_b, &u_b, &dw);
-		}
-		demod_free(&D);
-		if (na >= 3 && nbk >= 3) {
-			r->sigma_change = (s_b - s_a) / s;
-			if (fabs(r->sigma_change) > 0.2 && fabs(s_b - s_a) > 3 * hypot(u_a, u_b))
-				whisker_warn(&r->warn, WHISKER_W10, 0,
-				             "sigma changes by %.0f %% along the record (nonlinear damping?): do not trust the fit",
-				             100 * r->sigma_change);
-		}
-	} else {
-		r->amp = p[EA]; r->u_amp = SE(EA);
-		r->sigma = p[ES]; r->u_sigma = SE(ES);
-		r->offset = p[EC]; r->u_offset = SE(EC);
-		r->drift = P.drift ? p[ED] : 0;
-		r->u_drift = P.drift ? SE(ED) : 0;
-		r->cov_sw[0] = cov[ES * np + ES];
-		r->peaks = 0;
-		r->cycles = 0;
-		whisker_warn(&r->warn, WHISKER_W03, 1,
-		             "the record does not oscillate: exponential decay fitted (sigma = %.4g 1/s); overdamped or unresolved, so fd, zeta, B and the log decrement are not determined",
-		             r->sigma);
-	}
+	if (C->oscillating)
+		rd_derived_osc(C);
+	else
+		rd_derived_exp(C);
 	/* settling: eq 8 convention t_s = 8J/B = 4/sigma, and ln(1/eps)/sigma */
 	r->ts = 4 / r->sigma;
 	r->u_ts = 4 * r->u_sigma / (r->sigma * r->sigma);
-	r->ts_eps = log(1 / (o->settle > 0 && o->settle < 1 ? o->settle : 0.02)) / r->sigma;
-#undef SE
+	r->ts_eps = log(1 / (o->settle > 0 && o->settle < 1 ? o->settle : RD_SETTLE)) / r->sigma;
+}
 
-	/* warnings (MODEL.md section 7) */
-	if (oscillating) {
+/* Warnings (MODEL.md section 7): W03 on zeta, W10 on the fit's quality,
+ * W12 on J. */
+static void rd_warnings(const rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+	int osc = C->oscillating;
+
+	if (osc) {
 		if (r->zeta >= M_SQRT1_2)
 			whisker_warn(&r->warn, WHISKER_W03, 0,
 			             "zeta = %.3g >= 1/sqrt 2: no resonance peak (f_r undefined); report fn and fd",
 			             r->zeta);
-		else if (r->zeta < 1e-3)
+		else if (r->zeta < RD_ZETA_LOW)
 			whisker_warn(&r->warn, WHISKER_W03, 0,
 			             "zeta = %.3g < 1e-3: settling time very long (%.3g s)",
 			             r->zeta, r->ts);
 	}
-	{
-		char buf[400];
-		size_t k = 0;
-		buf[0] = '\0';
+	char buf[400];
+	size_t k = 0;
+	buf[0] = '\0';
 #define ADDW(...) do { int q_ = snprintf(buf + k, sizeof buf - k, __VA_ARGS__); if (q_ > 0 && (size_t)q_ < sizeof buf - k) k += (size_t)q_; } while (0)
-		if (r->r2 < 0.99)
-			ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
-		if (oscillating && r->peaks < 5)
-			ADDW("%sonly %d ring-down peaks above the noise (< 5)", k ? "; " : "", r->peaks);
-		if (oscillating && r->fs < 20 * r->fd)
-			ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, 20 * r->fd);
-		if (k) {
-			if (r->warn.mask & (1u << WHISKER_W10))
-				ADDW("; %s", r->warn.text[WHISKER_W10]);
-			whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
-		}
-#undef ADDW
+	if (r->r2 < RD_R2_MIN)
+		ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
+	if (osc && r->peaks < RD_PEAKS_MIN)
+		ADDW("%sonly %d ring-down peaks above the noise (< 5)", k ? "; " : "", r->peaks);
+	if (osc && r->fs < RD_FS_FD * r->fd)
+		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, RD_FS_FD * r->fd);
+	if (k) {
+		if (r->warn.mask & (1u << WHISKER_W10))
+			ADDW("; %s", r->warn.text[WHISKER_W10]);
+		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
 	}
+#undef ADDW
 	if (isfinite(o->J) && (o->J_from_geometry || !o->medium_known))
 		whisker_warn(&r->warn, WHISKER_W12, 0,
 		             o->J_from_geometry ?
 		             "J = %.4g kg m2 taken from the default geometry: B = 2 J sigma is only as good as J" :
 		             "ring-down medium unknown: J = %.4g kg m2 may lack or wrongly include added mass",
 		             o->J);
-	free(clip);
-	return WHISKER_OK;
+}
+
+/* The model: oscillating when the spectrum has a peak and the fit
+ * resolves it, else (if allowed) exponential. */
+static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
+{
+	whisker_status st = WHISKER_OK;
+
+	C->oscillating = C->w > 0;
+	if (C->oscillating) {
+		if (rd_estimate_osc(C, &st)) {
+			if (st)
+				return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
+			C->oscillating = 0;
+		} else {
+			st = rd_refine_osc(C, err);
+			if (st)
+				return st;
+		}
+	} else if (!C->o->allow_exponential) {
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "the record does not oscillate: no spectral peak above DC");
+	}
+	if (!C->oscillating)
+		st = rd_fit_exponential(C, err);
+	return st;
+}
+
+whisker_status whisker_fit_ringdown(const double *t, const double *y,
+                                    size_t n, const whisker_rd_opts *o_in,
+                                    whisker_rd_fit *r, whisker_error *err)
+{
+	whisker_rd_opts od;
+	rd_fit C;
+	whisker_status st;
+
+	if (!o_in) {
+		whisker_rd_defaults(&od);
+		o_in = &od;
+	}
+	memset(r, 0, sizeof *r);
+	st = rd_check_input(t, y, n, err);
+	if (st)
+		return st;
+	memset(&C, 0, sizeof C);
+	C.t = t; C.y = y; C.n = n; C.o = o_in; C.r = r;
+	st = rd_window(&C, err);
+	if (!st)
+		st = rd_clipping(&C, err);
+	if (!st)
+		st = rd_free_decay(&C, err);
+	if (!st)
+		st = rd_fit_model(&C, err);
+	if (!st)
+		st = rd_covariance(&C, err);
+	if (!st) {
+		rd_window_stats(&C);
+		rd_derived(&C);
+		rd_warnings(&C);
+	}
+	free(C.clip);
+	return st;
 }
