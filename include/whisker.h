@@ -671,6 +671,8 @@ typedef struct {
 	size_t n_used;       /* samples fitted (clipped ones excluded)        */
 	size_t n_clipped;    /* samples excluded as clipped                    */
 	double t0, t1;       /* window start and end, s                        */
+	double t_release;    /* detected release: first sample after the last
+	                      * contact, s (<= t0; NAN with opts.t_from)      */
 	int uniform;         /* timestamps uniform (fast recurrence used)      */
 	double fs;           /* mean sampling rate, Hz                          */
 	/* fitted parameters and standard errors */

@@ -15,6 +15,7 @@
  * RD_ANCHOR samples; non-uniform time uses exp/cos/sin per sample. */
 #include "whisker.h"
 #include "fit_linalg.h"
+#include "report_internal.h"
 
 #include <math.h>
 #include <nlopt.h>
@@ -800,12 +801,16 @@ typedef struct {
 	double ymax, ymin, range;  /* extremes of the window                 */
 	unsigned char *clip;       /* excluded samples (NULL: none)          */
 	int chi, clo;              /* the top or the bottom is clipped       */
-	size_t ia_max;             /* the largest excursion                   */
+	size_t s0;                 /* first start, inside the free decay      */
+	size_t *lpk, nlpk;         /* peaks of the big lobes                   */
+	double noise_w;            /* noise sd over the window's second half  */
+	size_t irel;               /* detected release (first free sample)    */
 	double base, noise;        /* tail median; noise standard deviation  */
 	double w;                  /* spectral estimate of wd, rad/s         */
 	rd_prob P;
 	double p[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], F;
 	int oscillating;
+	int sigma_drifts;          /* sigma changes along the record (W10)   */
 	double cov[FIT_MAXP * FIT_MAXP];
 } rd_fit;
 
@@ -889,45 +894,231 @@ static whisker_status rd_clipping(rd_fit *C, whisker_error *err)
 	return WHISKER_OK;
 }
 
-/* Free decay: from the largest excursion from the baseline (the tail
- * median), unless --from was given; then the sampling grid, the noise
- * and the spectral estimate of wd; a clipped first peak moves the start
- * past its clipped run. */
-static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
-{
-	const whisker_rd_opts *o = C->o;
-	const double *t = C->t, *y = C->y;
-	size_t w0 = C->w0, w1 = C->w1;
-	rd_prob *P = &C->P;
-	whisker_status st;
+/* Lobes of y - base: the sign switches when y leaves the band of
+ * +-RD_LOBE_HYST noise sd on the other side.  A lobe counts when it peaks
+ * beyond RD_LOBE_SIG noise sd; its dwell is the time between its first and
+ * last sample above half its peak (a third of a period for a free
+ * oscillation, longer for a hold or a ramp), its level the mean of those
+ * samples. */
+typedef struct {
+	size_t i0, i1;   /* samples [i0, i1)                          */
+	double peak, level, dwell;
+	size_t ipeak;    /* the peak                                    */
+	size_t last_hi;  /* last sample above RD_LOBE_START x level    */
+} rd_lobe;
 
-	memset(P, 0, sizeof *P);
-	P->t = t; P->y = y; P->clip = C->clip; P->q = 1; P->drift = o->drift != 0;
-	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC), w1);
-	if (!isfinite(C->base))
-		C->base = median_of(y, NULL, w0, w1);
-	size_t ia = w0;
-	if (!isfinite(o->t_from)) {
-		double big = -1;
-		for (size_t i = w0; i < w1; i++) {
-			double e = fabs(y[i] - C->base);
-			if (e > big) {
-				big = e;
-				ia = i;
-			}
+#define RD_LOBE_HYST 3    /* sign band, noise sd                           */
+#define RD_LOBE_SIG 6     /* a lobe counts beyond 6 noise sd               */
+#define RD_LOBE_BIG 0.25  /* candidates peak at >= 1/4 of the largest lobe */
+#define RD_LOBE_LONG 1.3  /* held: dwell > 1.3 x the median of the big    */
+                          /* lobes and of the (up to 8) later lobes       */
+#define RD_LOBE_LATER 8   /* ... of up to 8 later lobes                    */
+#define RD_LOBE_GROW 1.25 /* a lobe 1.25 x its predecessor: a contact     */
+#define RD_LOBE_NORMAL 1.15 /* a normal (free) lobe after a contact          */
+#define RD_MISFIT 2        /* retry later when rms > 2 x the noise ...     */
+#define RD_RETRY 4         /* ... up to 4 times, with >= 4 big lobes left, */
+#define RD_RETRY_LOBES 4
+#define RD_RETRY_GAIN 0.7  /* keeping a later fit whose rms is < 0.7 x     */
+#define RD_LOBE_QUIET 4   /* drift line: tail residual below 2 noise sd    */
+#define RD_LOBE_START 0.7 /* the fit starts after the lobe's last sample   */
+                          /* above 0.7 x its level (past the release)      */
+
+static int cmp_double(const void *a, const void *b);
+
+static void lobe_stats(const double *y, const double *t, double b0, double b1,
+                       const unsigned char *clip, rd_lobe *L)
+{
+	double half = 0.5 * L->peak, sum = 0;
+	size_t first = L->i1, last = L->i0, cnt = 0;
+	for (size_t i = L->i0; i < L->i1; i++) {
+		double e = fabs(y[i] - (b0 + b1 * t[i]));
+		if (e >= half) {
+			if (first == L->i1)
+				first = i;
+			last = i;
+			sum += e;
+			cnt++;
 		}
 	}
-	C->ia_max = ia;
-	/* the largest excursion was selected for its noise: start after it */
-	if (!isfinite(o->t_from) && ia + 1 < w1)
-		ia++;
-	P->i0 = ia; P->i1 = w1; P->t0 = t[ia];
-	if (P->i1 < P->i0 + RD_MIN_SAMPLES)
-		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "the free decay after the largest excursion (t = %g s) holds fewer than 16 samples",
-		                    t[ia]);
-	/* uniform time grid? */
-	size_t m = P->i1 - P->i0;
+	L->level = cnt ? sum / (double)cnt : L->peak;
+	L->dwell = first < L->i1 ? t[last] - t[first] : 0;
+	L->last_hi = L->i0;
+	for (size_t i = L->i0; i < L->i1; i++)
+		if (fabs(y[i] - (b0 + b1 * t[i])) >= RD_LOBE_START * L->level && !(clip && clip[i] == 1))
+			L->last_hi = i;
+}
+
+/* A sample inside the last free decay, to start the first fit from: past
+ * the level of the last held (long) lobe, or of the first big lobe when
+ * none is held; (size_t)-1 when no lobe stands above the noise or out of
+ * memory (*nomem). */
+static size_t rd_lobe_start(rd_fit *C, int *nomem)
+{
+	const double *y = C->y, *t = C->t;
+	double h = RD_LOBE_HYST * C->noise;
+	size_t cap = 64, nl = 0, w0 = C->w0, w1 = C->w1, res = (size_t)-1;
+	rd_lobe *L = malloc(cap * sizeof *L);
+	int state = 0;
+	double b0, b1;
+
+	*nomem = 0;
+	if (!L) {
+		*nomem = 1;
+		return res;
+	}
+	/* the baseline (offset and drift): a straight line through the tail */
+	{
+		size_t i0 = w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC);
+		double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, tm = t[i0];
+		for (size_t i = i0; i < w1; i++) {
+			if (C->clip && C->clip[i])
+				continue;
+			double x = t[i] - tm;
+			sw++; st += x; sy += y[i]; stt += x * x; sty += x * y[i];
+		}
+		double den = sw * stt - st * st;
+		b1 = sw >= 3 && den > 0 ? (sw * sty - st * sy) / den : 0;
+		b0 = sw > 0 ? (sy - b1 * st) / sw - b1 * tm : C->base;
+		/* the line only where it explains a quiet tail (drift, not a
+		 * ring-down still going on): else the tail median */
+		double ss_line = 0, ss_med = 0;
+		for (size_t i = i0; i < w1; i++) {
+			if (C->clip && C->clip[i])
+				continue;
+			double e1 = y[i] - (b0 + b1 * t[i]), e0 = y[i] - C->base;
+			ss_line += e1 * e1;
+			ss_med += e0 * e0;
+		}
+		if (!(sw > 0 && ss_line < 0.5 * ss_med &&
+		      ss_line / sw < RD_LOBE_QUIET * C->noise * C->noise)) {
+			b0 = C->base;
+			b1 = 0;
+		}
+	}
+#define LOBE_E(i) (y[i] - (b0 + b1 * t[i]))
+	for (size_t i = w0; i < w1; i++) {
+		double e = LOBE_E(i);
+		int sgn = e > h ? 1 : e < -h ? -1 : 0;
+		if (sgn && sgn != state) {
+			if (nl == cap) {
+				rd_lobe *L2 = realloc(L, 2 * cap * sizeof *L);
+				if (!L2) {
+					free(L);
+					*nomem = 1;
+					return res;
+				}
+				L = L2;
+				cap *= 2;
+			}
+			if (nl)
+				L[nl - 1].i1 = i;
+			L[nl].i0 = i;
+			L[nl].i1 = w1;
+			L[nl].peak = 0;
+			nl++;
+			state = sgn;
+		}
+		if (nl && fabs(e) > L[nl - 1].peak) {
+			L[nl - 1].peak = fabs(e);
+			L[nl - 1].ipeak = i;
+		}
+	}
+	/* keep the lobes above the noise */
+	size_t ns = 0;
+	double big = 0;
+	for (size_t k = 0; k < nl; k++)
+		if (L[k].peak >= RD_LOBE_SIG * C->noise) {
+			L[ns] = L[k];
+			lobe_stats(y, t, b0, b1, C->clip, &L[ns]);
+			big = fmax(big, L[ns].peak);
+			ns++;
+		}
+	/* the big lobes' peaks, for a later start (rd_retry_later) */
+	C->lpk = malloc((ns ? ns : 1) * sizeof *C->lpk);
+	if (!C->lpk) {
+		free(L);
+		*nomem = 1;
+		return res;
+	}
+	C->nlpk = 0;
+	for (size_t k = 0; k < ns; k++)
+		if (L[k].peak >= RD_LOBE_BIG * big)
+			C->lpk[C->nlpk++] = L[k].ipeak;
+	/* the typical dwell of the big lobes (mostly free ones) */
+	double ref = 0;
+	{
+		size_t nb = 0;
+		double *d = malloc((ns ? ns : 1) * sizeof *d);
+		if (!d) {
+			free(L);
+			*nomem = 1;
+			return res;
+		}
+		for (size_t k = 0; k < ns; k++)
+			if (L[k].peak >= RD_LOBE_BIG * big)
+				d[nb++] = L[k].dwell;
+		if (nb) {
+			qsort(d, nb, sizeof *d, cmp_double);
+			ref = nb % 2 ? d[nb / 2] : 0.5 * (d[nb / 2 - 1] + d[nb / 2]);
+		}
+		free(d);
+	}
+	size_t pick = (size_t)-1;
+	for (size_t k = ns; k-- > 0 && pick == (size_t)-1;) {
+		if (L[k].peak < RD_LOBE_BIG * big || k + 1 >= ns || !(L[k].dwell > RD_LOBE_LONG * ref))
+			continue;
+		double d[RD_LOBE_LATER];
+		size_t nd = 0;
+		for (size_t j = k + 1; j < ns && nd < RD_LOBE_LATER; j++)
+			d[nd++] = L[j].dwell;
+		qsort(d, nd, sizeof *d, cmp_double);
+		double med = nd % 2 ? d[nd / 2] : 0.5 * (d[nd / 2 - 1] + d[nd / 2]);
+		if (L[k].dwell > RD_LOBE_LONG * med)
+			pick = k;
+	}
+	/* or a lobe that outgrows the one before it: a free decay cannot
+	 * gain energy, so a contact came in between */
+	for (size_t k = ns; k-- > 1;) {
+		if (pick != (size_t)-1 && k <= pick)
+			break;
+		if (L[k].peak >= RD_LOBE_BIG * big && L[k].peak > RD_LOBE_GROW * L[k - 1].peak &&
+		    L[k].peak - L[k - 1].peak > RD_LOBE_SIG * C->noise) {
+			pick = k;
+			break;
+		}
+	}
+	if (pick != (size_t)-1) {
+		/* a contact can span several lobes: past the last long one, to
+		 * the peak of the first normal lobe after it */
+		size_t j = pick;
+		while (j + 1 < ns && L[j + 1].dwell > RD_LOBE_NORMAL * ref)
+			j++;
+		if (j + 1 < ns && L[j + 1].peak >= RD_LOBE_BIG * big)
+			res = L[j + 1].ipeak + 1;
+		else
+			res = L[j].last_hi + 1;
+	} else {
+		/* nothing held: after the peak of the first big lobe */
+		for (size_t k = 0; k < ns && pick == (size_t)-1; k++)
+			if (L[k].peak >= RD_LOBE_BIG * big)
+				pick = k;
+		if (pick != (size_t)-1)
+			res = L[pick].ipeak + 1;
+	}
+#undef LOBE_E
+	free(L);
+	return res;
+}
+
+/* The free decay starts at sample i0: origin, grid step, uniform grid? */
+static void rd_set_start(rd_fit *C, size_t i0)
+{
+	rd_prob *P = &C->P;
+	const double *t = C->t;
+	size_t m = P->i1 - i0;
+
+	P->i0 = i0;
+	P->t0 = t[i0];
 	P->dt = (t[P->i1 - 1] - t[P->i0]) / (double)(m - 1);
 	P->uniform = 1;
 	for (size_t i = P->i0; i < P->i1; i++)
@@ -937,6 +1128,70 @@ static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
 		}
 	C->r->uniform = P->uniform;
 	C->r->fs = 1 / P->dt;
+}
+
+/* Free decay, first start: after the last held lobe (rd_lobe_start;
+ * extended back to the release later, rd_extend), or from --from. */
+static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
+{
+	const whisker_rd_opts *o = C->o;
+	const double *t = C->t, *y = C->y;
+	size_t w0 = C->w0, w1 = C->w1;
+	rd_prob *P = &C->P;
+
+	memset(P, 0, sizeof *P);
+	P->t = t; P->y = y; P->clip = C->clip; P->q = 1; P->drift = o->drift != 0;
+	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC), w1);
+	if (!isfinite(C->base))
+		C->base = median_of(y, NULL, w0, w1);
+	size_t ia = w0;
+	if (!isfinite(o->t_from)) {
+		int nomem;
+		C->noise = noise_of(y, w0 + (w1 - w0) / 2, w1);
+		if (!(C->noise > 0))
+			C->noise = RD_NOISE_FLOOR * C->range;
+		C->noise_w = C->noise;
+		ia = rd_lobe_start(C, &nomem);
+		if (nomem)
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		if (ia == (size_t)-1) {
+			/* nothing above the noise: after the largest excursion */
+			double big = -1;
+			for (size_t i = w0; i < w1; i++) {
+				double e = fabs(y[i] - C->base);
+				if (e > big) {
+					big = e;
+					ia = i + 1;
+				}
+			}
+		}
+		while (ia + 1 < w1 && C->clip && C->clip[ia])
+			ia++;
+		if (ia >= w1)
+			ia = w1 - 1;
+	}
+	C->s0 = ia;
+	P->i1 = w1;
+	return WHISKER_OK;
+}
+
+static whisker_status rd_fit_model(rd_fit *C, whisker_error *err);
+
+/* The fit with the free decay from s0 (extended back to the release):
+ * sampling grid, noise, spectral estimate of wd, the model. */
+static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
+{
+	const double *t = C->t, *y = C->y;
+	rd_prob *P = &C->P;
+	whisker_status st;
+
+	C->s0 = C->irel = s0;
+	if (P->i1 < s0 + RD_MIN_SAMPLES)
+		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
+		                    "the free decay after t = %g s holds fewer than 16 samples",
+		                    t[s0]);
+	rd_set_start(C, s0);
+	size_t m = P->i1 - P->i0;
 
 	C->noise = noise_of(y, P->i0 + m / 2, P->i1);
 	if (!(C->noise > 0))
@@ -946,18 +1201,53 @@ static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
 	C->w = spectrum_peak(P, C->base, &st);
 	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
-	/* a clipped first peak: start after the clipped run around it */
-	if (C->clip && C->clip[C->ia_max] && C->w > 0 && !isfinite(o->t_from)) {
-		double half = M_PI / C->w;
-		size_t last = C->ia_max;
-		for (size_t i = C->ia_max; i < w1 && t[i] - t[C->ia_max] <= half; i++)
-			if (C->clip[i])
-				last = i;
-		P->i0 = last + 1;
-		P->t0 = t[P->i0];
-		if (P->i1 < P->i0 + RD_MIN_SAMPLES)
-			return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-			                    "too few samples after the clipped peak");
+	return rd_fit_model(C, err);
+}
+
+/* A fit whose residual rms stays well above the noise spans something
+ * the free-decay model cannot explain: a contact that did not show in the
+ * lobes (a brief push, a release while moving).  Start later (at the
+ * middle big lobe after s0) and extend back again; keep the later fit
+ * when it explains the data markedly better. */
+static whisker_status rd_retry_later(rd_fit *C, whisker_error *err)
+{
+	double rms = sqrt(2 * C->F / (double)C->P.nobs);
+
+	for (int a = 0; a < RD_RETRY && rms > RD_MISFIT * C->noise_w; a++) {
+		size_t k = 0;
+		while (k < C->nlpk && C->lpk[k] <= C->s0)
+			k++;
+		if (C->nlpk - k < RD_RETRY_LOBES)
+			break;
+		size_t s1 = C->lpk[k + (C->nlpk - k) / 2] + 1;
+		rd_fit D = *C;
+		whisker_rd_fit rsave = *C->r;
+		whisker_error e2;
+		if (C->clip) {
+			D.clip = malloc(C->n);
+			if (!D.clip)
+				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+			for (size_t i = 0; i < C->n; i++)
+				D.clip[i] = C->clip[i] == 1;
+			D.P.clip = D.clip;
+		}
+		whisker_error_clear(&e2);
+		whisker_status st = rd_fit_from(&D, s1, &e2);
+		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+			free(D.clip);
+			if (err)
+				*err = e2;
+			return st;
+		}
+		double rms2 = st ? HUGE_VAL : sqrt(2 * D.F / (double)D.P.nobs);
+		if (!(rms2 < RD_RETRY_GAIN * rms)) {
+			free(D.clip);
+			*C->r = rsave;
+			break;
+		}
+		free(C->clip);
+		*C = D;
+		rms = rms2;
 	}
 	return WHISKER_OK;
 }
@@ -1049,6 +1339,217 @@ static size_t rd_censor(rd_fit *C)
 	return added;
 }
 
+#define RD_SCAN_H 4        /* backward CUSUM of z^2 - 4: |z| > 2 counts   */
+#define RD_SCAN_ALARM 40   /* against the free decay; alarm beyond 40     */
+#define RD_SCAN_GROWTH 30  /* or where the model grows backward by e^30   */
+#define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
+#define RD_SCAN_PASSES 5   /* scans and refits                            */
+
+/* The model's value and second derivative at tau. */
+static void rd_model_at(const rd_prob *P, const double *p, double tau,
+                        double *m, double *acc)
+{
+	if (P->expo) {
+		double e = p[EA] * exp(-p[ES] * tau);
+		*m = e + p[EC] + (P->drift ? p[ED] * tau : 0);
+		*acc = p[ES] * p[ES] * e;
+	} else {
+		double sg = p[PS], w = p[PW], e = exp(-sg * tau);
+		double c = cos(w * tau), sn = sin(w * tau);
+		double u = p[PA] * c + p[PB] * sn, v = p[PB] * c - p[PA] * sn;
+		*m = e * u + p[PC] + (P->drift ? p[PD] * tau : 0);
+		*acc = e * ((sg * sg - w * w) * u - 2 * sg * w * v);
+	}
+}
+
+/* The model's prediction variance at tau in units of the residual
+ * variance: j^T (J^T J)^-1 j, j the Jacobian row (the backward scan
+ * extrapolates, and the extrapolation's uncertainty grows). */
+static double rd_pred_var(const rd_prob *P, const double *p, const double *inv, double tau)
+{
+	double j[FIT_MAXP], q = 0;
+	int np = P->np;
+	if (P->expo) {
+		double u = exp(-p[ES] * tau);
+		j[EA] = u; j[ES] = -tau * p[EA] * u; j[EC] = 1;
+	} else {
+		double e = exp(-p[PS] * tau), u = e * cos(p[PW] * tau), v = e * sin(p[PW] * tau);
+		j[PA] = u; j[PB] = v; j[PS] = -tau * (p[PA] * u + p[PB] * v);
+		j[PW] = tau * (p[PB] * u - p[PA] * v); j[PC] = 1;
+	}
+	if (P->drift)
+		j[np - 1] = tau;
+	for (int a = 0; a < np; a++)
+		for (int b = 0; b < np; b++)
+			q += j[a] * inv[a * np + b] * j[b];
+	return q > 0 ? q : 0;
+}
+
+/* Where the contact ends and the free decay begins, near the first
+ * sample k the free-decay model explains: before k the shaft is held or
+ * ramped, locally a straight line (fitted over a quarter period before
+ * k).  The release *rel is the least-squares change point between line
+ * and model; where the two meet without a kink (a pin letting go at rest
+ * or moving) they stay within 2 rms of each other for a while, and the
+ * fit starts where they have parted for good.  Returns the start. */
+static size_t rd_release_refine(const rd_fit *C, size_t k, size_t *rel)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	double s = sqrt(2 * C->F / (double)P->nobs);
+	double quarter = P->expo ? 0.25 / p[ES] : 0.5 * M_PI / fabs(p[PW]);
+	double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, tk = t[k];
+	double m, acc;
+
+	for (size_t i = k; i-- > C->w0 && tk - t[i] <= quarter;) {
+		if (C->clip && C->clip[i])
+			continue;
+		double x = t[i] - tk;
+		sw++; st += x; sy += y[i]; stt += x * x; sty += x * y[i];
+	}
+	double den = sw * stt - st * st;
+	if (sw < 3 || !(den > 0))
+		return k;
+	double b1 = (sw * sty - st * sy) / den, b0 = (sy - b1 * st) / sw;
+	/* change point in [k, k + a quarter period]: line before, model from
+	 * it on (k is inside the contact: the scan stops where the residuals
+	 * already exceed the noise) */
+	size_t e = k;
+	while (e < C->s0 && t[e] - tk <= quarter)
+		e++;
+	double cl = 0, best = HUGE_VAL, cm = 0;
+	for (size_t i = k; i < e; i++) {
+		if (C->clip && C->clip[i])
+			continue;
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		cm += (y[i] - m) * (y[i] - m);
+	}
+	size_t kb = k;
+	for (size_t i = k; i <= e; i++) {
+		if (cl + cm < best) {
+			best = cl + cm;
+			kb = i;
+		}
+		if (i == e || (C->clip && C->clip[i]))
+			continue;
+		double l = y[i] - (b0 + b1 * (t[i] - tk));
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		cl += l * l;
+		cm -= (y[i] - m) * (y[i] - m);
+	}
+	*rel = kb;
+	/* the fit starts where line and model part by 2 rms for good */
+	size_t f = kb;
+	for (size_t i = k; i < e; i++) {
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		if (fabs(b0 + b1 * (t[i] - tk) - m) <= sqrt(RD_SCAN_H) * s && i + 1 > f)
+			f = i + 1;
+	}
+	return f > C->s0 ? C->s0 : f;
+}
+
+/* The release: scanning back from the first start s0 with the fitted
+ * model, the last contact is where the residuals stop looking like noise
+ * (a one-sided CUSUM of z^2 - RD_SCAN_H, z = residual/rms), or a clipped
+ * run longer than half a period (a hold beyond the sensor's range) ends;
+ * then rd_release_refine.  Returns the start of the fit, *rel the
+ * release. */
+static size_t rd_release_scan(const rd_fit *C, size_t *rel)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	double s = sqrt(2 * C->F / (double)P->nobs);
+	double rate = P->expo ? p[ES] : p[PS];
+	double half = P->expo ? INFINITY : M_PI / fabs(p[PW]);
+	double cs = 0, inv[FIT_MAXP * FIT_MAXP];
+	size_t onset = C->s0, k = C->w0, run = (size_t)-1;
+	int found = 0, have_inv = !fit_spd_inverse(C->H, P->np, inv);
+
+	for (size_t i = C->s0; i-- > C->w0;) {
+		if (C->clip && C->clip[i] == 1) {
+			if (run == (size_t)-1)
+				run = i;
+			if (t[run] - t[i] > half) {
+				k = run + 1;
+				found = 1;
+				break;
+			}
+			continue;
+		}
+		run = (size_t)-1;
+		double tau = t[i] - P->t0, m, acc;
+		if (-rate * tau > RD_SCAN_GROWTH) {
+			k = cs > 0 ? onset + 1 : i + 1;
+			found = 1;
+			break;
+		}
+		rd_model_at(P, p, tau, &m, &acc);
+		double z = (y[i] - m) / s, inc;
+		if (have_inv)
+			z /= sqrt(1 + fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED));
+		inc = z * z - RD_SCAN_H;
+		if (!isfinite(inc))
+			inc = HUGE_VAL;
+		if (cs == 0 && inc > 0)
+			onset = i;
+		cs = fmax(0, cs + inc);
+		if (cs > RD_SCAN_ALARM) {
+			k = onset + 1;
+			found = 1;
+			break;
+		}
+	}
+	/* a clipped run right after the contact hides the release: the free
+	 * decay is seen from the run's end */
+	while (found && C->clip && k < C->s0 && C->clip[k] == 1)
+		k++;
+	*rel = k;
+	if (!found || k >= C->s0)
+		return k;
+	return rd_release_refine(C, k, rel);
+}
+
+/* Extend the free decay back to the release and refit (a few passes:
+ * each refit sharpens the model the next scan compares with). */
+static whisker_status rd_extend(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	whisker_status st;
+
+	for (int pass = 0; pass < RD_SCAN_PASSES; pass++) {
+		size_t rel, k = rd_release_scan(C, &rel);
+		if (k == P->i0 || P->i1 < k + RD_MIN_SAMPLES) {
+			C->irel = rel;
+			break;
+		}
+		/* the linear parameters at the new origin, then the full fit;
+		 * a refit that fails keeps the fit before it */
+		rd_prob P0 = *P;
+		double p0[FIT_MAXP], H0[FIT_MAXP * FIT_MAXP], F0 = C->F;
+		memcpy(p0, C->p, sizeof p0);
+		memcpy(H0, C->H, sizeof H0);
+		rd_set_start(C, k);
+		st = rd_linear(P, C->p) == HUGE_VAL ? WHISKER_ENOSOLUTION :
+		     fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		if (st == WHISKER_OK && C->clip && rd_censor(C))
+			st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL)
+			return st;
+		if (st) {
+			*P = P0;
+			rd_set_start(C, P0.i0);
+			memcpy(C->p, p0, sizeof p0);
+			memcpy(C->H, H0, sizeof H0);
+			C->F = F0;
+			if (err)
+				whisker_error_clear(err);
+			break;
+		}
+		C->irel = rel;
+	}
+	return WHISKER_OK;
+}
+
 /* Oscillation resolved?  sigma > 0, wd determined, at least a half cycle
  * inside the fitted window, and not overdamped. */
 static int rd_resolved(const rd_fit *C)
@@ -1081,6 +1582,13 @@ static whisker_status rd_refine_osc(rd_fit *C, whisker_error *err)
 	}
 	if (st == WHISKER_OK && C->clip && rd_censor(C))
 		st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, &e2);
+	if (st == WHISKER_OK && !isfinite(C->o->t_from))
+		st = rd_extend(C, &e2);
+	if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+		if (err)
+			*err = e2;
+		return st;
+	}
 	if (st == WHISKER_OK) {
 		if (C->p[PW] < 0) {
 			C->p[PW] = -C->p[PW];
@@ -1136,6 +1644,8 @@ static whisker_status rd_fit_exponential(rd_fit *C, whisker_error *err)
 	C->p[ES] = bs;
 	rd_linear(&S, C->p);
 	st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+	if (st == WHISKER_OK && C->p[ES] > 0 && !isfinite(C->o->t_from))
+		st = rd_extend(C, err);
 	if (st)
 		return st;
 	if (!(C->p[ES] > 0))
@@ -1172,6 +1682,7 @@ static void rd_window_stats(const rd_fit *C)
 		r->n_clipped += C->clip[i] != 0;
 	r->i0 = P->i0; r->i1 = P->i1; r->n_used = P->nobs;
 	r->t0 = P->t0; r->t1 = C->t[P->i1 - 1];
+	r->t_release = isfinite(C->o->t_from) ? NAN : C->t[C->irel];
 	r->rms = sqrt(2 * C->F / (double)P->nobs);
 	/* one pass, shifted by the fitted offset for accuracy */
 	double y0 = C->oscillating ? C->p[PC] : C->p[EC], sum = 0, ss = 0;
@@ -1187,7 +1698,7 @@ static void rd_window_stats(const rd_fit *C)
 
 /* Sigma drift along the record (nonlinear damping): demodulated envelope
  * slopes of the first and second half of the cycles (W10). */
-static void rd_sigma_change(const rd_fit *C)
+static void rd_sigma_change(rd_fit *C)
 {
 	whisker_rd_fit *r = C->r;
 	const double *p = C->p;
@@ -1204,15 +1715,13 @@ static void rd_sigma_change(const rd_fit *C)
 		r->sigma_change = (s_b - s_a) / r->sigma;
 		if (fabs(r->sigma_change) > RD_SCHANGE &&
 		    fabs(s_b - s_a) > RD_SCHANGE_SE * hypot(u_a, u_b))
-			whisker_warn(&r->warn, WHISKER_W10, 0,
-			             "sigma changes by %.0f %% along the record (nonlinear damping?): do not trust the fit",
-			             100 * r->sigma_change);
+			C->sigma_drifts = 1;
 	}
 }
 
 /* Oscillating model: the fitted parameters and what follows from them
  * (MODEL.md eq 8 check (d)), with first-order uncertainties. */
-static void rd_derived_osc(const rd_fit *C)
+static void rd_derived_osc(rd_fit *C)
 {
 	const whisker_rd_opts *o = C->o;
 	whisker_rd_fit *r = C->r;
@@ -1300,7 +1809,7 @@ static void rd_derived_exp(const rd_fit *C)
 }
 
 /* Derived values of either model, and the settling times. */
-static void rd_derived(const rd_fit *C)
+static void rd_derived(rd_fit *C)
 {
 	const whisker_rd_opts *o = C->o;
 	whisker_rd_fit *r = C->r;
@@ -1333,29 +1842,25 @@ static void rd_warnings(const rd_fit *C)
 
 	if (osc) {
 		if (r->zeta >= M_SQRT1_2)
-			whisker_warn(&r->warn, WHISKER_W03, 0,
-			             "zeta = %.3g >= 1/sqrt 2: no resonance peak (f_r undefined); report fn and fd",
-			             r->zeta);
+			whisker_warn_w03_nopeak(&r->warn, r->zeta);
 		else if (r->zeta < RD_ZETA_LOW)
-			whisker_warn(&r->warn, WHISKER_W03, 0,
-			             "zeta = %.3g < 1e-3: settling time very long (%.3g s)",
-			             r->zeta, r->ts);
+			whisker_warn_w03_slow(&r->warn, r->zeta, r->ts);
 	}
 	char buf[400];
 	size_t k = 0;
 	buf[0] = '\0';
 #define ADDW(...) do { int q_ = snprintf(buf + k, sizeof buf - k, __VA_ARGS__); if (q_ > 0 && (size_t)q_ < sizeof buf - k) k += (size_t)q_; } while (0)
+	if (C->sigma_drifts)
+		ADDW("sigma changes by %.0f %% along the record (nonlinear damping?)",
+		     100 * r->sigma_change);
 	if (r->r2 < RD_R2_MIN)
 		ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
 	if (osc && r->peaks < RD_PEAKS_MIN)
 		ADDW("%sonly %d ring-down peaks above the noise (< 5)", k ? "; " : "", r->peaks);
 	if (osc && r->fs < RD_FS_FD * r->fd)
 		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, RD_FS_FD * r->fd);
-	if (k) {
-		if (r->warn.mask & (1u << WHISKER_W10))
-			ADDW("; %s", r->warn.text[WHISKER_W10]);
+	if (k)
 		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
-	}
 #undef ADDW
 	if (isfinite(o->J) && (o->J_from_geometry || !o->medium_known))
 		whisker_warn(&r->warn, WHISKER_W12, 0,
@@ -1363,6 +1868,46 @@ static void rd_warnings(const rd_fit *C)
 		             "J = %.4g kg m2 taken from the default geometry: B = 2 J sigma is only as good as J" :
 		             "ring-down medium unknown: J = %.4g kg m2 may lack or wrongly include added mass",
 		             o->J);
+}
+
+#define RD_DETECT 30       /* a ring-down explains 2 ln N + 30 noise      */
+                           /* variances more than offset and drift do    */
+#define RD_NYQUIST 0.8     /* fd within 80 % of the Nyquist frequency: noise */
+
+/* Is there a ring-down at all?  The fitted decay must explain markedly
+ * more than a straight line (offset and drift) would: the drop in the
+ * residual sum of squares, in noise variances, beyond what fitting noise
+ * with a searched frequency and rate gives (about 2 ln N); and fd must
+ * lie clear of the Nyquist frequency. */
+static whisker_status rd_identifiable(const rd_fit *C, whisker_error *err)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y;
+	double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, syy = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		if (C->clip && C->clip[i])
+			continue;
+		double x = t[i] - P->t0, v = y[i] - y[P->i0];
+		sw++; st += x; sy += v; stt += x * x; sty += x * v; syy += v * v;
+	}
+	double ss0 = syy - sy * sy / sw;
+	if (P->drift) {
+		double sxx = stt - st * st / sw, sxy = sty - st * sy / sw;
+		if (sxx > 0)
+			ss0 -= sxy * sxy / sxx;
+	}
+	size_t dof = P->nobs - (size_t)P->np;
+	double s2 = 2 * C->F / (double)dof, gain = (ss0 - 2 * C->F) / s2;
+	double need = 2 * log((double)P->nobs) + RD_DETECT;
+	if (!(gain >= need))
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the decay model explains %.3g noise variances more than offset and drift over %zu samples, no more than noise would (%.3g needed)",
+		                    gain, P->nobs, need);
+	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: fd = %.4g Hz lies near the Nyquist frequency %.4g Hz (noise?)",
+		                    C->p[PW] / (2 * M_PI), 0.5 * C->r->fs);
+	return WHISKER_OK;
 }
 
 /* The model: oscillating when the spectrum has a peak and the fit
@@ -1388,6 +1933,8 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
 	}
 	if (!C->oscillating)
 		st = rd_fit_exponential(C, err);
+	if (!st)
+		st = rd_identifiable(C, err);
 	return st;
 }
 
@@ -1415,7 +1962,9 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	if (!st)
 		st = rd_free_decay(&C, err);
 	if (!st)
-		st = rd_fit_model(&C, err);
+		st = rd_fit_from(&C, C.s0, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_retry_later(&C, err);
 	if (!st)
 		st = rd_covariance(&C, err);
 	if (!st) {
@@ -1424,5 +1973,6 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		rd_warnings(&C);
 	}
 	free(C.clip);
+	free(C.lpk);
 	return st;
 }

@@ -3,6 +3,7 @@
  * settling (eq 8), stiffness ratios (eq 7), speed range and VIV (section 6),
  * and the checks of section 7. */
 #include "whisker.h"
+#include "report_internal.h"
 
 #include <math.h>
 #include <pthread.h>
@@ -369,9 +370,9 @@ static void checks(const whisker_design *dsg, whisker_prediction *p)
 	if (!below(p->zeta, 1))
 		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1: overdamped, no resonance peak and no ring-down frequency; eq 8 and the log decrement do not apply", p->zeta);
 	else if (!below(p->zeta, M_SQRT1_2))
-		whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1/sqrt(2): no resonance peak (fr undefined); use fn and fd", p->zeta);
+		whisker_warn_w03_nopeak(w, p->zeta);
 	else if (below(p->zeta, 1e-3))
-		whisker_warn(w, WHISKER_W03, 0, "zeta = %.3g < 1e-3: settling takes very long (ts = %.4g s)", p->zeta, p->ts);
+		whisker_warn_w03_slow(w, p->zeta, p->ts);
 	if (isfinite(p->theta_dc)) {
 		double th = fabs(p->theta_dc);
 		if (above(th, dsg->sens.theta_max))

@@ -1,6 +1,7 @@
 /* report.c - what a prediction reports: warning codes and messages
  * (MODEL.md section 7) and the table of output columns (SPEC.md). */
 #include "whisker.h"
+#include "report_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -22,6 +23,16 @@ void whisker_warn(whisker_warnings *w, int code, int severe, const char *fmt, ..
 	va_start(ap, fmt);
 	vsnprintf(w->text[code], sizeof w->text[code], fmt, ap);
 	va_end(ap);
+}
+
+void whisker_warn_w03_nopeak(whisker_warnings *w, double zeta)
+{
+	whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1/sqrt(2): no resonance peak (fr undefined); use fn and fd", zeta);
+}
+
+void whisker_warn_w03_slow(whisker_warnings *w, double zeta, double ts)
+{
+	whisker_warn(w, WHISKER_W03, 0, "zeta = %.3g < 1e-3: settling takes very long (ts = %.4g s)", zeta, ts);
 }
 
 void whisker_warnings_codes(const whisker_warnings *w, char *buf, size_t size)
