@@ -76,7 +76,7 @@ $(B)/whisker.pc: whisker.pc.in Makefile $(B)/prefix
 $(B)/bin/%: $(B)/obj/cli/%.o $(CLI_COMMON) $(B)/libwhisker.a
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(CLI_COMMON) $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)
-$(B)/tests/%: tests/unit/%.c tests/unit/tap.h $(B)/libwhisker.a $(wildcard include/*.h)
+$(B)/tests/%: tests/unit/%.c tests/unit/tap.h $(B)/libwhisker.a $(wildcard include/*.h) $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)
 
@@ -86,7 +86,7 @@ $(B)/bench/%: bench/%.c $(B)/libwhisker.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS)
 # seeded generator of the synthetic logs (closed forms, no libwhisker)
-$(B)/bin/whisker-gen: tests/gen/whisker-gen.c tests/gen/synth.h
+$(B)/bin/whisker-gen: tests/gen/whisker-gen.c tests/gen/synth.h tests/gen/synth_protocols.h
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< -lm
 

@@ -1187,8 +1187,8 @@ static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
 
 	C->s0 = C->irel = s0;
 	if (P->i1 < s0 + RD_MIN_SAMPLES)
-		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "the free decay after t = %g s holds fewer than 16 samples",
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the free decay after t = %g s holds fewer than 16 samples",
 		                    t[s0]);
 	rd_set_start(C, s0);
 	size_t m = P->i1 - P->i0;
@@ -1872,6 +1872,7 @@ static void rd_warnings(const rd_fit *C)
 
 #define RD_DETECT 30       /* a ring-down explains 2 ln N + 30 noise      */
                            /* variances more than offset and drift do    */
+#define RD_DECAY_SAMPLES 8 /* a decay resolved over >= 8 samples (1/sigma) */
 #define RD_NYQUIST 0.8     /* fd within 80 % of the Nyquist frequency: noise */
 
 /* Is there a ring-down at all?  The fitted decay must explain markedly
@@ -1903,6 +1904,11 @@ static whisker_status rd_identifiable(const rd_fit *C, whisker_error *err)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: the decay model explains %.3g noise variances more than offset and drift over %zu samples, no more than noise would (%.3g needed)",
 		                    gain, P->nobs, need);
+	double rate = C->oscillating ? C->p[PS] : C->p[ES];
+	if (rate * P->dt > 1.0 / RD_DECAY_SAMPLES)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the fitted decay (sigma = %.4g 1/s) is over within %d samples",
+		                    rate, RD_DECAY_SAMPLES);
 	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: fd = %.4g Hz lies near the Nyquist frequency %.4g Hz (noise?)",

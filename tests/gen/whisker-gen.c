@@ -33,7 +33,16 @@ static int set(const char *kv, const char *key, double *v)
 	return 1;
 }
 
-/* Ramp-hold-release protocols (synth_protocols.h). */
+static void banner(int argc, char **argv)
+{
+	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
+	for (int i = 1; i < argc; i++)
+		printf(" %s", argv[i]);
+	printf("\n");
+}
+
+/* Ramp-hold-release protocols (synth_protocols.h); nothing is written
+ * before the keys are read. */
 static int protocol(int argc, char **argv)
 {
 	static const struct { const char *unit, *col; double scale; } units[] = {
@@ -75,6 +84,7 @@ static int protocol(int argc, char **argv)
 	if (!t || !y)
 		return 71;
 	synth_protocol_truth tr = synth_protocol(&p, t, y);
+	banner(argc, argv);
 	printf("# truth: %d contact(s), each ramped in %g s%s; the last released at t = %.17g s\n",
 	       p.ncontact, t_ramp, p.moving ? " and let go moving" : ", held, let go at rest", tr.t_release);
 	printf("# truth: free decay from x0 = %.17g rad, v0 = %.17g rad/s about offset + drift t\n",
@@ -98,12 +108,9 @@ int main(int argc, char **argv)
 		fprintf(stderr, "usage: whisker-gen impulse|scale|protocol [key=value ...]\n");
 		return 64;
 	}
-	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
-	for (int i = 1; i < argc; i++)
-		printf(" %s", argv[i]);
-	printf("\n");
 	if (!strcmp(argv[1], "protocol"))
 		return protocol(argc, argv);
+	banner(argc, argv);
 	if (!strcmp(argv[1], "impulse")) {
 		double fs = 5000, n = 5000, t_pre = 0.05, A = 0.01, fn = 64.82, zeta = 0.06222,
 		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1;

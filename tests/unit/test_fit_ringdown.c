@@ -3,6 +3,8 @@
 #include "whisker.h"
 #include "tap.h"
 #include "../gen/synth.h"
+#include "../gen/synth_protocols.h"
+#include "report_internal.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -53,6 +55,100 @@ static void check(synth_ringdown_p p, int nseeds, int strict, const char *what)
 	int good = !fails && zs <= 4.5 && zw <= 4.5 && (!strict || (es <= 0.02 && ew <= 0.002));
 	ok(good, "%s (%d seeds): max |err| sigma %.3g %%, wd %.3g %%; max |z| %.2f, %.2f; u_sigma <= %.3g %%%s",
 	   what, nseeds, 100 * es, 100 * ew, zs, zw, 100 * us, strict ? "; need 2 %, 0.2 %" : "");
+}
+
+/* One seeded bench protocol (synth_protocols.h) of realisation k: the
+ * sampling rate cycles through 200 Hz .. 20 kHz; the mode, the ramp, the
+ * offset and drift are drawn; holds of 0, 0.3 and 5 periods, released at
+ * rest or moving, 1 to 3 contacts, clipping, signal scales of rad, mm of
+ * a lever, V of a sensor, 1e-3 and 1e3. */
+static synth_protocol_p protocol(int k, double snr, synth_rng *g)
+{
+	static const double fsv[] = { 200, 1000, 5000, 20000 };
+	static const double scv[] = { 1, 0.018, 10, 1e-3, 1e3 };
+	synth_protocol_p p;
+	memset(&p, 0, sizeof p);
+	p.fs = fsv[k % 4];
+	p.fn = p.fs <= 200 ? 8 : 18 + 40 * synth_uniform(g);
+	p.zeta = exp(log(0.005) + (log(0.3) - log(0.005)) * synth_uniform(g));
+	double T0 = 1 / p.fn, sg = p.zeta * 2 * M_PI * p.fn;
+	p.offset = (synth_uniform(g) - 0.5) * 0.02;
+	p.drift = (synth_uniform(g) - 0.5) * 0.01;
+	p.snr_db = snr;
+	p.clip = (k / 4) % 5 == 4 ? 0.8 : 0;
+	p.ncontact = 1 + (k / 8) % 3;
+	p.t_start = 0.1 + synth_uniform(g) * T0;
+	p.t_ramp = T0 * (0.3 + 3 * synth_uniform(g));
+	int hk = (k / 2) % 3;
+	p.t_hold = hk == 0 ? 0 : hk == 1 ? 0.3 * T0 : 5 * T0;
+	p.hold = 0.05 * (synth_uniform(g) < 0.5 ? -1 : 1);
+	p.prev = 1.5;
+	p.gap = 4 * T0;
+	p.moving = (k / 3) % 2;
+	p.scale = scv[k % 5];
+	p.seed = 1000 + (uint64_t)k;
+	double tl = p.t_start + p.ncontact * (p.t_ramp + (p.moving ? 0 : p.t_hold)) +
+	            (p.ncontact - 1) * p.gap;
+	p.n = (size_t)((tl + fmin(4 / sg, 60 * T0)) * p.fs);
+	return p;
+}
+
+/* Release detection over n seeded protocols at snr dB: the fraction of
+ * sigma and wd inside their 95 % intervals, the worst |z|, the release
+ * time within the reported stretch [t_release, t0] (+ 3 samples; a
+ * clipped release may be seen up to half a period late). */
+static void check_protocols(int n, double snr)
+{
+	synth_rng g;
+	int fits = 0, refused = 0, in_s = 0, in_w = 0, in_t = 0, nt = 0, bad1 = 0;
+	double zs_max = 0, zw_max = 0, z1_max = 0, terr_max = 0;
+	synth_seed(&g, 12345);
+	for (int k = 0; k < n; k++) {
+		synth_protocol_p p = protocol(k, snr, &g);
+		synth_protocol_truth tr = synth_protocol(&p, T, Y);
+		whisker_rd_fit r;
+		whisker_rd_opts o;
+		whisker_error e;
+		whisker_rd_defaults(&o);
+		whisker_status st = whisker_fit_ringdown(T, Y, p.n, &o, &r, &e);
+		if (st == WHISKER_ENOSOLUTION) {
+			refused++;
+			continue;
+		}
+		if (st || r.model != WHISKER_RD_OSCILLATING) {
+			bad1++;
+			printf("# protocol %d: status %d model %d\n", k, st, r.model);
+			continue;
+		}
+		fits++;
+		double zs = (r.sigma - tr.sigma) / r.u_sigma, zw = (r.wd - tr.wd) / r.u_wd;
+		in_s += fabs(zs) <= 1.959964;
+		in_w += fabs(zw) <= 1.959964;
+		zs_max = fmax(zs_max, fabs(zs));
+		zw_max = fmax(zw_max, fabs(zw));
+		if (p.ncontact == 1)
+			z1_max = fmax(z1_max, fmax(fabs(zs), fabs(zw)));
+		double terr = r.t_release - tr.t_release, tol = r.t0 - r.t_release + 3 / p.fs;
+		int t_ok = fabs(terr) <= tol || (p.clip > 0 && terr > 0 && terr <= tol + 0.5 / p.fn);
+		in_t += t_ok;
+		nt++;
+		terr_max = fmax(terr_max, fabs(terr) * p.fn);
+		if (fabs(zs) > 4 || fabs(zw) > 4 || !t_ok)
+			printf("# protocol %d (fs %g, fn %.3g, zeta %.3g, hold %.2g s, %s, %d contacts, clip %g): z %.2f %.2f, t_release %.5f (truth %.5f, window from %.5f)\n",
+			       k, p.fs, p.fn, p.zeta, p.t_hold, p.moving ? "moving" : "at rest", p.ncontact,
+			       p.clip, zs, zw, r.t_release, tr.t_release, r.t0);
+	}
+	printf("# %g dB, %d protocols: %d fitted, %d refused (exit 1); sigma in its 95 %% interval %d/%d (%.1f %%), wd %d/%d (%.1f %%); worst |z| sigma %.2f, wd %.2f (single contact %.2f); t_release within the reported stretch %d/%d, worst %.3g periods\n",
+	       snr, n, fits, refused, in_s, fits, 100.0 * in_s / fits, in_w, fits, 100.0 * in_w / fits,
+	       zs_max, zw_max, z1_max, in_t, nt, terr_max);
+	ok(bad1 == 0, "%g dB protocols: every record fits oscillating or is refused (%d other)", snr, bad1);
+	ok(refused <= n / 50, "%g dB protocols: at most 2 %% refused (%d/%d)", snr, refused, n);
+	ok(in_s >= 0.9 * fits && in_w >= 0.9 * fits,
+	   "%g dB protocols: sigma and wd inside their 95 %% intervals in >= 90 %% (%.1f %%, %.1f %%)",
+	   snr, 100.0 * in_s / fits, 100.0 * in_w / fits);
+	ok(z1_max <= 4.5, "%g dB protocols, one contact: worst |z| %.2f <= 4.5", snr, z1_max);
+	ok(in_t >= 0.85 * nt, "%g dB protocols: t_release within [t_release, t0] + 3 samples of the truth in %d/%d",
+	   snr, in_t, nt);
 }
 
 int main(void)
@@ -220,6 +316,143 @@ int main(void)
 		synth_ringdown_p p = ef10(1e6, 1.0);
 		p.t_pre = 0.01; p.offset = 0.001; p.drift = 0.001; p.seed = 99;
 		check(p, 1, 1, "1e6 samples");
+	}
+	/* 11. held, ramped and released (issue: the free decay starts at the
+	 * release, not at the largest excursion) */
+	{
+		/* the issue's records: sigma 5 at 2 kHz, 40 dB and 25 dB, 18 Hz */
+		double snrs[] = { 40, 25 };
+		for (int j = 0; j < 2; j++) {
+			double zs = 0, zw = 0;
+			int fails = 0;
+			for (int k = 0; k < 10; k++) {
+				synth_protocol_p p = { 2000, 6000, 18, 5 / (2 * M_PI * 18), 0.01, 0.002,
+				                       snrs[j], 0, 1, 0.2, 0.25, 0.5, 0.05, 1.5, 0.3, 0, 1,
+				                       (uint64_t)(40 + k) };
+				synth_protocol_truth tr = synth_protocol(&p, T, Y);
+				whisker_rd_opts o;
+				whisker_error e;
+				whisker_rd_defaults(&o);
+				if (whisker_fit_ringdown(T, Y, p.n, &o, &r, &e)) {
+					fails++;
+					continue;
+				}
+				zs = fmax(zs, fabs(r.sigma - tr.sigma) / r.u_sigma);
+				zw = fmax(zw, fabs(r.wd - tr.wd) / r.u_wd);
+			}
+			ok(!fails && zs <= 4 && zw <= 4,
+			   "ramp, hold 0.5 s, release at rest, %g dB, sigma 5/s: 10 seeds within 4 u (max |z| %.2f, %.2f)",
+			   snrs[j], zs, zw);
+		}
+		check_protocols(160, 40);
+		check_protocols(160, 25);
+		/* --from given: no release detected */
+		synth_protocol_p p = protocol(0, 40, &(synth_rng){ { 1, 2, 3, 4 }, 0, 0 });
+		synth_protocol_truth tr = synth_protocol(&p, T, Y);
+		whisker_rd_opts o;
+		whisker_error e;
+		whisker_rd_defaults(&o);
+		o.t_from = tr.t_release + 0.01;
+		ok(whisker_fit_ringdown(T, Y, p.n, &o, &r, &e) == 0 && isnan(r.t_release) &&
+		   r.t0 >= o.t_from, "with --from: the window starts there, t_release not detected");
+	}
+	/* 12. records without an identifiable ring-down are refused */
+	{
+		double fsv[] = { 200, 1000, 5000, 20000 };
+		int refused = 0, tot = 0;
+		for (int k = 0; k < 4; k++)
+			for (uint64_t sd = 1; sd <= 5; sd++) {
+				synth_rng g;
+				synth_seed(&g, sd * 31 + (uint64_t)k);
+				size_t n = (size_t)fsv[k];
+				for (size_t i = 0; i < n; i++) {
+					T[i] = (double)i / fsv[k];
+					Y[i] = 0.003 + 1e-3 * synth_gauss(&g);
+				}
+				whisker_rd_opts o;
+				whisker_error e;
+				whisker_rd_defaults(&o);
+				tot++;
+				whisker_status st = whisker_fit_ringdown(T, Y, n, &o, &r, &e);
+				refused += st == WHISKER_ENOSOLUTION;
+				if (st != WHISKER_ENOSOLUTION)
+					printf("# noise at %g Hz, seed %d: status %d, model %d, sigma %g, fd %g +- %g, r2 %g\n",
+					       fsv[k], (int)sd, st, r.model, r.sigma, r.fd, r.u_fd, r.r2);
+			}
+		ok(refused == tot, "pure noise, 200 Hz .. 20 kHz: refused in %d/%d", refused, tot);
+		/* the issue's 10 dB record of a 600 Hz, zeta 0.2 mode at 20 kHz:
+		 * fit within the errors or refuse */
+		int fitted = 0, wrong = 0, said = 0;
+		for (int k = 0; k < 40; k++) {
+			synth_ringdown_p p = { 20000, 20000, 0.05, 0.01, 600, 0.2, 0.001, 0.002, 10, 0, 0,
+			                       (uint64_t)(500 + k) };
+			synth_ringdown(&p, T, Y);
+			whisker_rd_opts o;
+			whisker_error e;
+			whisker_rd_defaults(&o);
+			whisker_status st = whisker_fit_ringdown(T, Y, p.n, &o, &r, &e);
+			if (st == WHISKER_ENOSOLUTION) {
+				said += strstr(e.msg, "no identifiable ring-down") != NULL;
+				continue;
+			}
+			fitted++;
+			printf("# 600 Hz seed %d: status %d model %d sigma %g +- %g (%g), wd %g +- %g (%g)\n", k, st, r.model,
+			       r.sigma, r.u_sigma, synth_sigma(&p), r.wd, r.u_wd, synth_wd(&p));
+			if (st || r.model != WHISKER_RD_OSCILLATING ||
+			    fabs(r.sigma - synth_sigma(&p)) > 4 * r.u_sigma ||
+			    fabs(r.wd - synth_wd(&p)) > 4 * r.u_wd)
+				wrong++;
+		}
+		ok(wrong == 0, "600 Hz, zeta 0.2, 10 dB at 20 kHz: %d of 40 fitted, %d outside 4 u (the rest refused, %d as no identifiable ring-down)",
+		   fitted, wrong, said);
+		synth_rng g;
+		synth_seed(&g, 3);
+		for (size_t i = 0; i < 20000; i++) {
+			T[i] = i / 20000.0;
+			Y[i] = 1e-3 * synth_gauss(&g);
+		}
+		whisker_rd_opts o;
+		whisker_error e;
+		whisker_rd_defaults(&o);
+		whisker_status st = whisker_fit_ringdown(T, Y, 20000, &o, &r, &e);
+		ok(st == WHISKER_ENOSOLUTION && e.msg[0],
+		   "pure noise at 20 kHz: no solution with a reason (%s)", e.msg);
+	}
+	/* 13. warning texts */
+	{
+		/* amplitude-dependent damping (sigma from 40 to 10 1/s along the
+		 * record) at a poor SNR: W10 for both reasons, said once */
+		synth_rng g;
+		synth_seed(&g, 17);
+		size_t n = 560;
+		for (size_t i = 0; i < n; i++) {
+			/* sampled at 500 Hz < 20 fd; sigma from 8 to 0.3 1/s */
+			double t = i / 500.0, tau = t - 0.02, ph = 8 * tau - 3.5 * tau * tau;
+			T[i] = t;
+			Y[i] = (tau >= 0 ? 0.01 * exp(-ph) * sin(2 * M_PI * 40 * tau) : 0) +
+			       1e-5 * synth_gauss(&g);
+		}
+		whisker_rd_opts o;
+		whisker_error e;
+		whisker_rd_defaults(&o);
+		whisker_status st = whisker_fit_ringdown(T, Y, n, &o, &r, &e);
+		const char *w10 = r.warn.text[WHISKER_W10], *q = w10;
+		int nsay = 0;
+		while ((q = strstr(q, "do not trust the fit")))
+			nsay++, q++;
+		printf("# W10: %s\n", w10);
+		ok(st == 0 && (r.warn.mask & (1u << WHISKER_W10)) && nsay == 1 &&
+		   strstr(w10, "sigma changes") && strstr(w10, "sampling"),
+		   "W10 names both reasons and says \"do not trust the fit\" once");
+		/* W03 on a very light damping: the same text as a design's */
+		synth_ringdown_p p = ef10(5000, 4.0);
+		p.zeta = 0.0008;
+		p.snr_db = 40;
+		fit(&p, &r);
+		whisker_warnings wm = { 0 };
+		whisker_warn_w03_slow(&wm, r.zeta, r.ts);
+		ok((r.warn.mask & (1u << WHISKER_W03)) && !strcmp(r.warn.text[WHISKER_W03], wm.text[WHISKER_W03]),
+		   "W03 (zeta %.3g): %s", r.zeta, r.warn.text[WHISKER_W03]);
 	}
 	free(T);
 	free(Y);
