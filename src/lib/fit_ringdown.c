@@ -776,6 +776,7 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 #define RD_GRID_ZMAX 0.95
 #define RD_GRID_NW 6          /* wd grid: +-RD_GRID_NW steps of ...         */
 #define RD_GRID_DW 0.05       /* ... 5 % around the demodulated wd         */
+#define RD_NYQUIST 0.8     /* fd within 80 % of the Nyquist frequency: noise */
 #define RD_CENSOR_RMS 3       /* model within 3 rms of a clip level: dropped */
 #define RD_WD_SE 3            /* wd resolved: wd > 3 standard errors        */
 #define RD_WD_SIGMA 0.2       /* and wd >= 0.2 sigma (not overdamped)       */
@@ -1076,12 +1077,13 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 		if (L[k].dwell > RD_LOBE_LONG * med)
 			pick = k;
 	}
-	/* or a lobe that outgrows the one before it: a free decay cannot
-	 * gain energy, so a contact came in between */
+	/* or a big lobe that outgrows the free (not long) lobe before it: a
+	 * free decay cannot gain energy, so a contact came in between */
 	for (size_t k = ns; k-- > 1;) {
 		if (pick != (size_t)-1 && k <= pick)
 			break;
-		if (L[k].peak >= RD_LOBE_BIG * big && L[k].peak > RD_LOBE_GROW * L[k - 1].peak &&
+		if (L[k].peak >= RD_LOBE_BIG * big && L[k - 1].dwell <= RD_LOBE_LONG * ref &&
+		    L[k].peak > RD_LOBE_GROW * L[k - 1].peak &&
 		    L[k].peak - L[k - 1].peak > RD_LOBE_SIG * C->noise) {
 			pick = k;
 			break;
@@ -1286,8 +1288,8 @@ static int rd_estimate_osc(rd_fit *C, whisker_status *st)
 	}
 	P->expo = 0;
 	P->np = P->drift ? 6 : 5;
-	/* sigma unknown (heavy damping, short record): best of a grid */
 	rd_prob S = grid_problem(P);
+	/* sigma unknown (heavy damping, short record): best of a grid */
 	if (!(sg > 0) || !isfinite(sg)) {
 		double best = HUGE_VAL, bw = w, bs = 0;
 		for (int iz = 0; iz < RD_GRID_NZ; iz++) {
@@ -1343,6 +1345,7 @@ static size_t rd_censor(rd_fit *C)
 #define RD_SCAN_ALARM 40   /* against the free decay; alarm beyond 40     */
 #define RD_SCAN_GROWTH 30  /* or where the model grows backward by e^30   */
 #define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
+#define RD_EXTEND_SE 3     /* an extension may move sigma, wd by 3 SE     */
 #define RD_SCAN_PASSES 5   /* scans and refits                            */
 
 /* The model's value and second derivative at tau. */
@@ -1509,6 +1512,16 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 	return rd_release_refine(C, k, rel);
 }
 
+/* Standard error of parameter j at the current fit (INFINITY if singular). */
+static double rd_se(const rd_fit *C, int j)
+{
+	const rd_prob *P = &C->P;
+	double inv[FIT_MAXP * FIT_MAXP];
+	if (fit_spd_inverse(C->H, P->np, inv) || P->nobs <= (size_t)P->np)
+		return INFINITY;
+	return sqrt(inv[j * P->np + j] * 2 * C->F / (double)(P->nobs - (size_t)P->np));
+}
+
 /* Extend the free decay back to the release and refit (a few passes:
  * each refit sharpens the model the next scan compares with). */
 static whisker_status rd_extend(rd_fit *C, whisker_error *err)
@@ -1526,6 +1539,8 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 		 * a refit that fails keeps the fit before it */
 		rd_prob P0 = *P;
 		double p0[FIT_MAXP], H0[FIT_MAXP * FIT_MAXP], F0 = C->F;
+		int js = P->expo ? ES : PS, jw = P->expo ? ES : PW;
+		double us = rd_se(C, js), uw = rd_se(C, jw);
 		memcpy(p0, C->p, sizeof p0);
 		memcpy(H0, C->H, sizeof H0);
 		rd_set_start(C, k);
@@ -1535,6 +1550,11 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 			st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
 		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL)
 			return st;
+		/* samples of the same free decay move the estimates by no more
+		 * than their uncertainty: a larger move means they are not */
+		if (st == WHISKER_OK && (fabs(C->p[js] - p0[js]) > RD_EXTEND_SE * us ||
+		                         fabs(fabs(C->p[jw]) - fabs(p0[jw])) > RD_EXTEND_SE * uw))
+			st = WHISKER_ENOSOLUTION;
 		if (st) {
 			*P = P0;
 			rd_set_start(C, P0.i0);
@@ -1872,8 +1892,8 @@ static void rd_warnings(const rd_fit *C)
 
 #define RD_DETECT 30       /* a ring-down explains 2 ln N + 30 noise      */
                            /* variances more than offset and drift do    */
-#define RD_DECAY_SAMPLES 8 /* a decay resolved over >= 8 samples (1/sigma) */
-#define RD_NYQUIST 0.8     /* fd within 80 % of the Nyquist frequency: noise */
+#define RD_DECAY_SAMPLES 3 /* a decay resolved over >= 3 samples (1/sigma), */
+#define RD_DECAY_SAMPLES_EXP 8 /* 8 without an oscillation to follow       */
 
 /* Is there a ring-down at all?  The fitted decay must explain markedly
  * more than a straight line (offset and drift) would: the drop in the
@@ -1905,10 +1925,11 @@ static whisker_status rd_identifiable(const rd_fit *C, whisker_error *err)
 		                    "no identifiable ring-down: the decay model explains %.3g noise variances more than offset and drift over %zu samples, no more than noise would (%.3g needed)",
 		                    gain, P->nobs, need);
 	double rate = C->oscillating ? C->p[PS] : C->p[ES];
-	if (rate * P->dt > 1.0 / RD_DECAY_SAMPLES)
+	int ns = C->oscillating ? RD_DECAY_SAMPLES : RD_DECAY_SAMPLES_EXP;
+	if (rate * P->dt > 1.0 / ns)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: the fitted decay (sigma = %.4g 1/s) is over within %d samples",
-		                    rate, RD_DECAY_SAMPLES);
+		                    rate, ns);
 	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: fd = %.4g Hz lies near the Nyquist frequency %.4g Hz (noise?)",
