@@ -920,6 +920,7 @@ typedef struct {
 #define RD_RETRY 4         /* ... up to 4 times, with >= 4 big lobes left, */
 #define RD_RETRY_LOBES 4
 #define RD_RETRY_GAIN 0.7  /* keeping a later fit whose rms is < 0.7 x     */
+#define RD_LOBE_SLOPE_SE 3 /* drift line: slope beyond 3 standard errors   */
 #define RD_LOBE_QUIET 4   /* drift line: tail residual below 2 noise sd    */
 #define RD_LOBE_START 0.7 /* the fit starts after the lobe's last sample   */
                           /* above 0.7 x its level (past the release)      */
@@ -980,8 +981,9 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 		double den = sw * stt - st * st;
 		b1 = sw >= 3 && den > 0 ? (sw * sty - st * sy) / den : 0;
 		b0 = sw > 0 ? (sy - b1 * st) / sw - b1 * tm : C->base;
-		/* the line only where it explains a quiet tail (drift, not a
-		 * ring-down still going on): else the tail median */
+		/* the line only where it explains a quiet tail (a drift, halving
+		 * the variance or with a significant slope; not a ring-down still
+		 * going on): else the tail median */
 		double ss_line = 0, ss_med = 0;
 		for (size_t i = i0; i < w1; i++) {
 			if (C->clip && C->clip[i])
@@ -990,7 +992,9 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 			ss_line += e1 * e1;
 			ss_med += e0 * e0;
 		}
-		if (!(sw > 0 && ss_line < 0.5 * ss_med &&
+		double sxx = sw > 0 ? stt - st * st / sw : 0;
+		double se_b1 = sw > 3 && sxx > 0 ? sqrt(ss_line / (sw - 2) / sxx) : INFINITY;
+		if (!(sw > 3 && (ss_line < 0.5 * ss_med || fabs(b1) > RD_LOBE_SLOPE_SE * se_b1) &&
 		      ss_line / sw < RD_LOBE_QUIET * C->noise * C->noise)) {
 			b0 = C->base;
 			b1 = 0;
