@@ -15,7 +15,7 @@
  * RD_ANCHOR samples; non-uniform time uses exp/cos/sin per sample. */
 #include "whisker.h"
 #include "fit_linalg.h"
-#include "report_internal.h"
+#include "warnings_internal.h"
 
 #include <math.h>
 #include <nlopt.h>
@@ -789,7 +789,6 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 #define RD_R2_MIN 0.99        /* W10: R^2 below this                        */
 #define RD_PEAKS_MIN 5        /* W10: fewer ring-down peaks than this       */
 #define RD_FS_FD 20           /* W10: sampling below 20 fd                  */
-#define RD_ZETA_LOW 1e-3      /* W03: settling very long below this zeta    */
 #define RD_SETTLE 0.02        /* default settling fraction for ts_eps       */
 
 /* One fit's state, passed from phase to phase. */
@@ -1864,12 +1863,8 @@ static void rd_warnings(const rd_fit *C)
 	whisker_rd_fit *r = C->r;
 	int osc = C->oscillating;
 
-	if (osc) {
-		if (r->zeta >= M_SQRT1_2)
-			whisker_warn_w03_nopeak(&r->warn, r->zeta);
-		else if (r->zeta < RD_ZETA_LOW)
-			whisker_warn_w03_slow(&r->warn, r->zeta, r->ts);
-	}
+	if (osc)
+		whisker_warn_zeta_(&r->warn, r->zeta, r->ts);
 	char buf[400];
 	size_t k = 0;
 	buf[0] = '\0';

@@ -1,7 +1,6 @@
 /* report.c - what a prediction reports: warning codes and messages
  * (MODEL.md section 7) and the table of output columns (SPEC.md). */
 #include "whisker.h"
-#include "report_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -23,16 +22,6 @@ void whisker_warn(whisker_warnings *w, int code, int severe, const char *fmt, ..
 	va_start(ap, fmt);
 	vsnprintf(w->text[code], sizeof w->text[code], fmt, ap);
 	va_end(ap);
-}
-
-void whisker_warn_w03_nopeak(whisker_warnings *w, double zeta)
-{
-	whisker_warn(w, WHISKER_W03, 0, "zeta = %.4g >= 1/sqrt(2): no resonance peak (fr undefined); use fn and fd", zeta);
-}
-
-void whisker_warn_w03_slow(whisker_warnings *w, double zeta, double ts)
-{
-	whisker_warn(w, WHISKER_W03, 0, "zeta = %.3g < 1e-3: settling takes very long (ts = %.4g s)", zeta, ts);
 }
 
 void whisker_warnings_codes(const whisker_warnings *w, char *buf, size_t size)
@@ -78,20 +67,20 @@ static const struct {
 	{ { "zeta", "1", "damping ratio", 0 }, P(zeta) },
 	{ { "sigma", "1/s", "decay rate B/(2J)", 0 }, P(sigma) },
 	{ { "ts", "s", "settling time by eq 8, 8J/B", 0 }, P(ts) },
-	{ { "ts_eps", "s", "settling time to --settling-fraction of the envelope", 0 }, P(ts_eps) },
+	{ { "ts_eps", "s", "settling time to the settling-fraction of the envelope", 0 }, P(ts_eps) },
 	{ { "kstar", "1", "stiffness ratio c_w E_w I_w/(L K)", 0 }, P(kstar) },
 	{ { "kstar_paper", "1", "eq 7 as printed, E_w I_w h/(E1 I L)", 0 }, P(kstar_paper) },
 	{ { "f_bend", "Hz", "first clamped-free shaft bending mode in the fluid", 0 }, P(f_bend) },
 	{ { "a", "V s2/m2", "DC coefficient of v = a U^2", 0 }, P(a) },
-	{ { "umin", "m/s", "smallest detectable speed sqrt(dv/a); needs --resolution", 0 }, P(umin) },
+	{ { "umin", "m/s", "smallest detectable speed sqrt(dv/a); needs resolution", 0 }, P(umin) },
 	{ { "umax", "m/s", "speed at max-angle (or saturation voltage)", 0 }, P(umax) },
 	{ { "u_viv_cf", "m/s", "cross-flow lock-in speed fn d/St", 0 }, P(u_cf) },
 	{ { "u_viv_il", "m/s", "in-line lock-in speed fn d/(2 St)", 0 }, P(u_il) },
-	{ { "theta_dc", "rad", "DC deflection at --speed", 1 }, P(theta_dc) },
-	{ { "v_dc", "V", "DC voltage at --speed", 1 }, P(v_dc) },
-	{ { "theta_ac", "rad", "steady AC amplitude at --frequency for --force-amplitude", 2 }, P(theta_ac) },
-	{ { "v_ac", "V", "steady AC voltage amplitude at --frequency", 2 }, P(v_ac) },
-	{ { "phase", "rad", "phase lag of theta behind the force at --frequency", 2 }, P(phase) },
+	{ { "theta_dc", "rad", "DC deflection at speed U", 1 }, P(theta_dc) },
+	{ { "v_dc", "V", "DC voltage at speed U", 1 }, P(v_dc) },
+	{ { "theta_ac", "rad", "steady AC amplitude at the forcing frequency for force-amplitude F0", 2 }, P(theta_ac) },
+	{ { "v_ac", "V", "steady AC voltage amplitude at the forcing frequency", 2 }, P(v_ac) },
+	{ { "phase", "rad", "phase lag of theta behind the force at the forcing frequency", 2 }, P(phase) },
 };
 #undef P
 #define NOUT (sizeof outputs / sizeof outputs[0])
@@ -108,4 +97,19 @@ double whisker_output_value(const whisker_prediction *p, size_t i)
 	if (i >= NOUT)
 		return NAN;
 	return *(const double *)((const char *)p + outputs[i].offset);
+}
+
+/* The same table as whisker_column rows (built on the first call, which
+ * programs make before they start threads). */
+const whisker_column *whisker_prediction_columns(size_t *n)
+{
+	static whisker_column cols[NOUT];
+
+	if (!cols[0].name)
+		for (size_t i = 0; i < NOUT; i++)
+			cols[i] = (whisker_column){ outputs[i].info.name, outputs[i].info.unit,
+			                            outputs[i].info.help, WHISKER_COL_NUM,
+			                            outputs[i].offset, 0, NULL };
+	*n = NOUT;
+	return cols;
 }

@@ -4,7 +4,7 @@
 #include "tap.h"
 #include "../gen/synth.h"
 #include "../gen/synth_protocols.h"
-#include "report_internal.h"
+#include "warnings_internal.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -450,7 +450,7 @@ int main(void)
 		p.snr_db = 40;
 		fit(&p, &r);
 		whisker_warnings wm = { 0 };
-		whisker_warn_w03_slow(&wm, r.zeta, r.ts);
+		whisker_warn_zeta_(&wm, r.zeta, r.ts);
 		ok((r.warn.mask & (1u << WHISKER_W03)) && !strcmp(r.warn.text[WHISKER_W03], wm.text[WHISKER_W03]),
 		   "W03 (zeta %.3g): %s", r.zeta, r.warn.text[WHISKER_W03]);
 	}
