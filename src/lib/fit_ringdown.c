@@ -919,6 +919,7 @@ typedef struct {
 #define RD_RETRY 4         /* ... up to 4 times, with >= 4 big lobes left, */
 #define RD_RETRY_LOBES 4
 #define RD_RETRY_GAIN 0.7  /* keeping a later fit whose rms is < 0.7 x     */
+#define RD_FALLBACK_BOX 256 /* no lobe: box of 1/256 of the window         */
 #define RD_LOBE_SLOPE_SE 3 /* drift line: slope beyond 3 standard errors   */
 #define RD_LOBE_QUIET 4   /* drift line: tail residual below 2 noise sd    */
 #define RD_LOBE_START 0.7 /* the fit starts after the lobe's last sample   */
@@ -1160,15 +1161,32 @@ static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
 		if (nomem)
 			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 		if (ia == (size_t)-1) {
-			/* nothing above the noise: after the largest excursion */
-			double big = -1;
+			/* no lobe above the noise: after the largest excursion in
+			 * the box (1/RD_FALLBACK_BOX of the window) of the largest
+			 * mean excursion (a single noisy sample does not decide) */
+			size_t b = (w1 - w0) / RD_FALLBACK_BOX, ib = w0;
+			double big = -1, sum = 0;
+			if (b < 1)
+				b = 1;
 			for (size_t i = w0; i < w1; i++) {
-				double e = fabs(y[i] - C->base);
-				if (e > big) {
-					big = e;
-					ia = i + 1;
+				sum += y[i] - C->base;
+				if (i >= w0 + b)
+					sum -= y[i - b] - C->base;
+				if (i + 1 >= w0 + b && fabs(sum) > big) {
+					big = fabs(sum);
+					ib = i + 1 - b;
 				}
 			}
+			/* after the largest sample of that box */
+			double e = -1;
+			ia = ib;
+			for (size_t i = ib; i < ib + b && i < w1; i++)
+				if (fabs(y[i] - C->base) > e) {
+					e = fabs(y[i] - C->base);
+					ia = i + 1;
+				}
+			if (ia >= w1)
+				ia = w1 - 1;
 		}
 		while (ia + 1 < w1 && C->clip && C->clip[ia])
 			ia++;
@@ -1532,6 +1550,11 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 	rd_prob *P = &C->P;
 	whisker_status st;
 
+	/* the first fit's sigma and wd with their standard errors: every
+	 * extension is held to them (a creeping run of small moves too) */
+	int js = P->expo ? ES : PS, jw = P->expo ? ES : PW;
+	double s1 = C->p[js], w1 = fabs(C->p[jw]), us = rd_se(C, js), uw = rd_se(C, jw);
+
 	for (int pass = 0; pass < RD_SCAN_PASSES; pass++) {
 		size_t rel, k = rd_release_scan(C, &rel);
 		if (k == P->i0 || P->i1 < k + RD_MIN_SAMPLES) {
@@ -1542,8 +1565,6 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 		 * a refit that fails keeps the fit before it */
 		rd_prob P0 = *P;
 		double p0[FIT_MAXP], H0[FIT_MAXP * FIT_MAXP], F0 = C->F;
-		int js = P->expo ? ES : PS, jw = P->expo ? ES : PW;
-		double us = rd_se(C, js), uw = rd_se(C, jw);
 		memcpy(p0, C->p, sizeof p0);
 		memcpy(H0, C->H, sizeof H0);
 		rd_set_start(C, k);
@@ -1555,8 +1576,8 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 			return st;
 		/* samples of the same free decay move the estimates by no more
 		 * than their uncertainty: a larger move means they are not */
-		if (st == WHISKER_OK && (fabs(C->p[js] - p0[js]) > RD_EXTEND_SE * us ||
-		                         fabs(fabs(C->p[jw]) - fabs(p0[jw])) > RD_EXTEND_SE * uw))
+		if (st == WHISKER_OK && (fabs(C->p[js] - s1) > RD_EXTEND_SE * us ||
+		                         fabs(fabs(C->p[jw]) - w1) > RD_EXTEND_SE * uw))
 			st = WHISKER_ENOSOLUTION;
 		if (st) {
 			*P = P0;
