@@ -1,6 +1,7 @@
 /* common.c - the behaviour every whisker program shares (SPEC.md
  * "Conventions"), written once. */
 #include "common.h"
+#include "cleanup.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -14,6 +15,7 @@ void cli_init(cli *c, const char *prog)
 	c->prog = prog;
 	c->format = WHISKER_FMT_CSV;
 	c->medium = -1;
+	cli_cleanup_init();
 }
 
 int cli_given(const cli *c, const char *name)
@@ -108,7 +110,7 @@ whisker_status cli_open_output(cli *c, size_t n, const char *const *names,
 	}
 	if (c->hide_header)
 		whisker_writer_hide_header(c->w);
-	return whisker_writer_header(c->w, n, names);
+	return whisker_writer_header(c->w, n, names, err);
 }
 
 int cli_finish(cli *c, whisker_status st, const whisker_error *err)
