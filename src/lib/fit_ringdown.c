@@ -4,12 +4,15 @@
  * theta(t) = e^(-sigma tau) (a cos wd tau + b sin wd tau) + c + d tau,
  * tau = t - t0; A = hypot(a, b), phi = atan2(-b, a).
  *
- * Steps: free decay after the largest excursion (clipped flat tops
- * excluded), omega_d from the spectrum peak, omega_d and sigma refined by
+ * Steps: a first start past the last held, ramped or energy-gaining lobe
+ * (clipped flat tops excluded), omega_d from the spectrum peak, omega_d
+ * and sigma refined by
  * complex demodulation (phase slope, log-envelope regression), linear
  * parameters by least squares, then NLopt LD_LBFGS on the full model with
  * analytic gradients in coordinates whitened by the Gauss-Newton matrix
- * (Gauss-Newton outer rounds, NLopt inner minimisation).  Standard errors
+ * (Gauss-Newton outer rounds, NLopt inner minimisation); the window is
+ * then extended back to the release (rd_extend) and a record without an
+ * identifiable ring-down refused (rd_identifiable).  Standard errors
  * from s^2 (J^T J)^-1 at the optimum.  On uniform samples the model is
  * evaluated by a complex-rotation recurrence, re-anchored every
  * RD_ANCHOR samples; non-uniform time uses exp/cos/sin per sample. */
