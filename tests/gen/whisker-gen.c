@@ -3,6 +3,7 @@
  *
  *   whisker-gen impulse [key=value ...]   t[s],theta[rad] ring-down
  *   whisker-gen scale   [key=value ...]   angle[rad],load[g],phase
+ *   whisker-gen protocol [key=value ...]  t[s],SIGNAL ramp-hold-release
  *   whisker-gen bench   [key=value ...]   angle[rad],v[V],phase,sweep
  *   whisker-gen tow     [key=value ...]   run,U[m/s],v[V] (steady runs)
  *   whisker-gen towraw  [key=value ...]   t[s],U[m/s],v[V] (raw record)
@@ -10,12 +11,17 @@
  *
  * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter seed
  * scale keys:   K T0 hyst arm theta_max npts quant_g noise_g seed
+ * protocol keys (synth_protocols.h): fs n fn zeta offset drift snr clip
+ *   contacts t_start t_ramp t_hold hold prev gap moving seed, and
+ *   unit=rad|deg|mm|V|mV (theta[rad], theta[deg], x[mm] of a 18 mm lever,
+ *   v[V] or v[mV] of a 10 V/rad sensor)
  * bench keys:   C ell v0 quad hyst theta_max npts nsweeps noise seed
  * tow keys:     a v0 U_lo U_hi nspeeds repeats reverse noise noise_rel seed
  * towraw keys:  a v0 speeds=u1,u2,... fs accel hold rest noise noise_U seed
  * stream keys:  a v0 U0 U1 f fs n noise seed (closed forms: synth_calib.h)
  * The comment header records the command and the true parameters. */
 #include "synth.h"
+#include "synth_protocols.h"
 #include "synth_calib.h"
 
 #include <stdio.h>
@@ -36,13 +42,82 @@ static int set(const char *kv, const char *key, double *v)
 	return 1;
 }
 
+static void banner(int argc, char **argv)
+{
+	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
+	for (int i = 1; i < argc; i++)
+		printf(" %s", argv[i]);
+	printf("\n");
+}
+
+/* Ramp-hold-release protocols (synth_protocols.h); nothing is written
+ * before the keys are read. */
+static int protocol(int argc, char **argv)
+{
+	static const struct { const char *unit, *col; double scale; } units[] = {
+		{ "rad", "theta[rad]", 1 }, { "deg", "theta[deg]", 180 / M_PI },
+		{ "mm", "x[mm]", 18 }, { "V", "v[V]", 10 }, { "mV", "v[mV]", 1e4 },
+	};
+	double fs = 5000, n = 10000, fn = 18, zeta = 0.02, off = 0, drift = 0, snr = 40, clip = 0,
+	       nc = 1, t_start = 0.1, t_ramp = 0.3, t_hold = 0.4, hold = 0.05, prev = 1.5, gap = 0.5,
+	       moving = 0, seed = 1;
+	int u = 0;
+	for (int i = 2; i < argc; i++) {
+		if (!strncmp(argv[i], "unit=", 5)) {
+			size_t k = 0;
+			while (k < sizeof units / sizeof *units && strcmp(argv[i] + 5, units[k].unit))
+				k++;
+			if (k == sizeof units / sizeof *units) {
+				fprintf(stderr, "whisker-gen: unknown unit %s\n", argv[i]);
+				return 64;
+			}
+			u = (int)k;
+			continue;
+		}
+		if (!(set(argv[i], "fs", &fs) || set(argv[i], "n", &n) || set(argv[i], "fn", &fn) ||
+		      set(argv[i], "zeta", &zeta) || set(argv[i], "offset", &off) ||
+		      set(argv[i], "drift", &drift) || set(argv[i], "snr", &snr) ||
+		      set(argv[i], "clip", &clip) || set(argv[i], "contacts", &nc) ||
+		      set(argv[i], "t_start", &t_start) || set(argv[i], "t_ramp", &t_ramp) ||
+		      set(argv[i], "t_hold", &t_hold) || set(argv[i], "hold", &hold) ||
+		      set(argv[i], "prev", &prev) || set(argv[i], "gap", &gap) ||
+		      set(argv[i], "moving", &moving) || set(argv[i], "seed", &seed))) {
+			fprintf(stderr, "whisker-gen: unknown key %s\n", argv[i]);
+			return 64;
+		}
+	}
+	synth_protocol_p p = { fs, (size_t)n, fn, zeta, off, drift, snr, clip, (int)nc, t_start,
+	                       t_ramp, t_hold, hold, prev, gap, moving != 0, units[u].scale,
+	                       (uint64_t)seed };
+	double *t = malloc(p.n * sizeof *t), *y = malloc(p.n * sizeof *y);
+	if (!t || !y)
+		return 71;
+	synth_protocol_truth tr = synth_protocol(&p, t, y);
+	banner(argc, argv);
+	printf("# truth: %d contact(s), each ramped in %g s%s; the last released at t = %.17g s\n",
+	       p.ncontact, t_ramp, p.moving ? " and let go moving" : ", held, let go at rest", tr.t_release);
+	printf("# truth: free decay from x0 = %.17g rad, v0 = %.17g rad/s about offset + drift t\n",
+	       tr.x0, tr.v0);
+	printf("# truth: fn = %.17g Hz, zeta = %.17g, sigma = %.17g 1/s, wd = %.17g rad/s, fd = %.17g Hz\n",
+	       fn, zeta, tr.sigma, tr.wd, tr.wd / (2 * M_PI));
+	printf("# truth: offset = %.17g rad, drift = %.17g rad/s, SNR = %g dB (RMS of hold), clip = %g, signal x %.17g\n",
+	       off, drift, snr, clip, units[u].scale);
+	printf("t[s],%s\n", units[u].col);
+	for (size_t i = 0; i < p.n; i++)
+		printf("%.9g,%.9g\n", t[i], y[i]);
+	free(t);
+	free(y);
+	return ferror(stdout) || fflush(stdout) ? 74 : 0;
+}
+
 static void unknown(const char *kv)
 {
 	fprintf(stderr, "whisker-gen: unknown key %s\n", kv);
 	exit(64);
 }
 
-/* the calibration logs (synth_calib.h) */
+/* the calibration logs (synth_calib.h); nothing is written before the
+ * keys are read */
 static int gen_calib(int kind, int argc, char **argv)
 {
 	if (kind == 2) {
@@ -66,6 +141,7 @@ static int gen_calib(int kind, int argc, char **argv)
 		if (!th || !v || !ph || !sw)
 			return 71;
 		synth_bench(&p, th, v, ph, sw);
+		banner(argc, argv);
 		printf("# truth: v = v0 + C l angle + quad angle^2 (+ hyst sin(pi angle/theta_max) unloading) + N(0, noise^2)\n");
 		printf("# truth: C = %.17g V/m, l = %.17g m (slope C l = %.17g V/rad), v0 = %.17g V, quad = %.17g V/rad2, hyst = %.17g V, noise = %g V\n",
 		       C, ell, C * ell, v0, quad, hyst, noise);
@@ -92,6 +168,7 @@ static int gen_calib(int kind, int argc, char **argv)
 		if (!U || !v || !run)
 			return 71;
 		synth_tow(&p, U, v, run);
+		banner(argc, argv);
 		printf("# truth: v = v0 + a U|U| + N(0, noise^2 + (noise_rel a U^2)^2), one row per steady run, shuffled\n");
 		printf("# truth: a = %.17g V s2/m2, v0 = %.17g V, noise = %g V, noise_rel = %g\n", a, v0, noise, nrel);
 		printf("run,U[m/s],v[V]\n");
@@ -127,6 +204,7 @@ static int gen_calib(int kind, int argc, char **argv)
 		if (!t || !U || !v)
 			return 71;
 		synth_towraw(&p, t, U, v);
+		banner(argc, argv);
 		printf("# truth: rest %g s, then per speed a ramp at %g m/s2, a hold of %g s, a ramp down, a rest of %g s\n", rest, acc, hold, rest);
 		printf("# truth: v = v0 + a U|U| + N(0, noise^2) (U without its noise); a = %.17g V s2/m2, v0 = %.17g V, noise = %g V, noise_U = %g m/s\n",
 		       a, v0, noise, nu);
@@ -149,6 +227,7 @@ static int gen_calib(int kind, int argc, char **argv)
 		if (!t || !U || !v)
 			return 71;
 		synth_stream(&p, t, v, U);
+		banner(argc, argv);
 		printf("# truth: U(t) = U0 + U1 sin(2 pi f t), v = v0 + a U|U| + N(0, noise^2)\n");
 		printf("# truth: a = %.17g V s2/m2, v0 = %.17g V, U0 = %g m/s, U1 = %g m/s, f = %g Hz, noise = %g V\n",
 		       a, v0, U0, U1, f, noise);
@@ -162,21 +241,20 @@ static int gen_calib(int kind, int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-	static const char *const kinds[] = { "impulse", "scale", "bench", "tow", "towraw", "stream", NULL };
+	static const char *const kinds[] = { "impulse", "scale", "bench", "tow", "towraw", "stream", "protocol", NULL };
 	int kind = -1;
 	for (int i = 0; argc >= 2 && kinds[i]; i++)
 		if (!strcmp(argv[1], kinds[i]))
 			kind = i;
 	if (kind < 0) {
-		fprintf(stderr, "usage: whisker-gen impulse|scale|bench|tow|towraw|stream [key=value ...]\n");
+		fprintf(stderr, "usage: whisker-gen impulse|scale|protocol|bench|tow|towraw|stream [key=value ...]\n");
 		return 64;
 	}
-	printf("# SYNTHETIC log made by tests/gen/whisker-gen (closed form, seeded), not a measurement\n# command: whisker-gen");
-	for (int i = 1; i < argc; i++)
-		printf(" %s", argv[i]);
-	printf("\n");
+	if (!strcmp(argv[1], "protocol"))
+		return protocol(argc, argv);
 	if (kind >= 2)
 		return gen_calib(kind, argc, argv);
+	banner(argc, argv);
 	if (!strcmp(argv[1], "impulse")) {
 		double fs = 5000, n = 5000, t_pre = 0.05, A = 0.01, fn = 64.82, zeta = 0.06222,
 		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1;
