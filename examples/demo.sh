@@ -25,7 +25,10 @@ echo "== for each whisker length, the modulus that keeps a 50 Hz peak (Kelvin-Vo
 	--sweep length=12cm:22cm:6 --precision 4 2>/dev/null | cut -d, -f1-6,15-17
 echo
 echo "== whisker-fit: characterise the EF10 module from its shipped (synthetic) scale and impulse logs"
-"$BIN/whisker-fit" scale --preset EF10 --precision 4 data/scale-ef10.csv 2>/dev/null | cut -d, -f1-5,9,14,15
-"$BIN/whisker-fit" impulse --preset EF10 --medium water --precision 4 data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-6,9,10,15,27,28
+"$BIN/whisker-fit" scale --preset EF10 --precision 4 \
+	--columns file,K,u_K,k1,u_k1,r2,hysteresis,linearity data/scale-ef10.csv 2>/dev/null
+"$BIN/whisker-fit" impulse --preset EF10 --medium water --precision 4 \
+	--columns file,t_release,sigma,u_sigma,fd,u_fd,zeta,u_zeta,ts,B,u_B data/impulse-ef10.csv 2>/dev/null
 "$BIN/whisker-fit" module --preset EF10 --medium water --precision 4 \
-	--scale data/scale-ef10.csv --impulse data/impulse-ef10.csv 2>/dev/null | cut -d, -f1-4,11-14,17-19,23
+	--columns K,u_K,k1,u_k1,J_eff,u_J_eff,B,u_B,J,J_ratio,u_J_ratio,fr \
+	--scale data/scale-ef10.csv --impulse data/impulse-ef10.csv 2>/dev/null

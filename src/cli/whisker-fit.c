@@ -24,7 +24,7 @@ enum { OPT_ARM = CLI_OPT_PROG, OPT_FROM, OPT_TO, OPT_STIFF, OPT_UJ, OPT_UK, OPT_
 static const cli_opt prog_opts[] = {
 	{ "arm", OPT_ARM, CLI_ARG_REQ, "LENGTH", "m", "moment arm of the scale reading (default 0.17)", "Fit options" },
 	{ "from", OPT_FROM, CLI_ARG_REQ, "TIME", "s", "start of the ring-down window (default: the free\n"
-	  "decay after the largest excursion)", NULL },
+	  "decay from the detected release, after the last contact)", NULL },
 	{ "to", OPT_TO, CLI_ARG_REQ, "TIME", "s", "end of the ring-down window (default: the end)", NULL },
 	{ "stiffness", OPT_STIFF, CLI_ARG_REQ, "K", "N m/rad", "static stiffness for J_eff = K/(wd^2+sigma^2)", NULL },
 	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness", NULL },
@@ -320,6 +320,16 @@ static void plot_rd_cmds(FILE *f, const whisker_rd_fit *r)
 	whisker_format_double(r->sigma, 5, b1);
 	whisker_format_double(r->fd, 6, b2);
 	whisker_format_double(r->zeta, 4, b3);
+	if (isfinite(r->t_release)) {
+		/* where the free decay was found to start */
+		fputs("set arrow 1 from ", f);
+		gp_num(f, r->t_release);
+		fputs(", graph 0 to ", f);
+		gp_num(f, r->t_release);
+		fputs(", graph 1 nohead dt 2 lw 1.5 lc rgb '#1f77b4'\nset label 1 'release' at ", f);
+		gp_num(f, r->t_release);
+		fputs(", graph 0.95 offset 0.5,0 tc rgb '#1f77b4'\n", f);
+	}
 	fputs("set xlabel 't (s)'\nset ylabel 'signal'\nset key top right\n"
 	      "plot $rdata using 1:2 with lines lc rgb 'gray40' title 'ring-down', \\\n"
 	      "     $rfit using 1:2 with lines lw 1.5 lc rgb '#d62728' title ", f);
@@ -327,7 +337,7 @@ static void plot_rd_cmds(FILE *f, const whisker_rd_fit *r)
 		fprintf(f, "'fit: sigma = %s 1/s, fd = %s Hz, zeta = %s'\n", b1, b2, b3);
 	else
 		fprintf(f, "'exponential fit: sigma = %s 1/s'\n", b1);
-	fputs("set ylabel 'residual'\nunset key\n"
+	fputs("unset arrow 1\nunset label 1\nset ylabel 'residual'\nunset key\n"
 	      "plot $rfit using 1:3 with lines lc rgb 'gray40', 0 with lines lc rgb 'black'\n", f);
 }
 

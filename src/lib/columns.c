@@ -112,6 +112,7 @@ static const whisker_column rd_cols[] = {
 	{ "peaks", "1", "extrema above the noise", WHISKER_COL_INT, offsetof(whisker_rd_fit, peaks), 0, NULL },
 	R("rms", NULL, "residual RMS, in the signal's unit", rms),
 	R("r2", "1", "coefficient of determination", r2),
+	R("t_release", "s", "detected release: the first free sample after the last contact (empty with --from)", t_release),
 	R("t_from", "s", "start of the fitted window (the free decay)", t0),
 	R("t_to", "s", "end of the fitted window", t1),
 	{ "samples", "1", "samples fitted", WHISKER_COL_COUNT, offsetof(whisker_rd_fit, n_used), 0, NULL },

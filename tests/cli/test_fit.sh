@@ -133,6 +133,13 @@ expect_fail 64 "module needs --scale" "module without --impulse" -- "$F" module 
 expect_fail 64 "--arm" "--arm of the wrong dimension" -- "$F" scale --arm 3s "$DATA/scale-ef10.csv"
 expect_fail 64 "unknown option" "unknown option" -- "$F" scale --bogus
 
+# the detected release of the shipped log (kicked at t = 0.05 s, 5 kHz)
+"$F" impulse --preset EF10 --medium water --columns t_release,t_from "$WHISKER_TOP/data/impulse-ef10.csv" >rel.csv 2>/dev/null
+awk -F, 'NR == 2 { d = $1 - 0.05; if (d < 0) d = -d; exit !(d <= 0.001 && $1 <= $2) }' rel.csv
+ok $? "t_release within 1 ms (5 samples) of the true kick at 0.05 s, and not after t_from: $(tail -1 rel.csv)"
+"$F" impulse --preset EF10 --medium water --from 0.06 --columns t_release "$WHISKER_TOP/data/impulse-ef10.csv" 2>/dev/null | tail -1 | grep -qx ''
+ok $? "t_release is empty with --from"
+
 # --help and the man page agree: tests/cli/test_manpages.sh
 "$F" --version | grep -q '^whisker-fit (whisker toolkit) [0-9]'; ok $? "--version"
 done_testing
