@@ -5,7 +5,12 @@
  * lines ourselves lets us skip comment and blank lines at row boundaries,
  * count lines for messages (rows may span lines inside quoted fields), and
  * stop a binary file or an endless line before anything big is allocated.
- * Only the current row is kept, so memory stays flat whatever the size. */
+ * Only the current row is kept, so memory stays flat whatever the size.
+ *
+ * Fast path: a row that is one whole line of the block with no quote (and
+ * no NUL) is split on its commas right in the block (memchr), the cells
+ * NUL-terminated in place; libcsv sees only quoted, broken or odd lines.
+ * Both give the same cells: libcsv trims unquoted fields, so does this. */
 #include "whisker.h"
 
 #include <csv.h>
@@ -40,12 +45,17 @@ struct whisker_csv {
 	long row_line;            /* line where the row being read began */
 	size_t row_bytes;
 	long quote_line;          /* line where an open quoted field began */
-	/* the current row: fields back to back in one arena, NUL after each */
+	/* the current row: fields at base + off, NUL after each; base is the
+	 * arena of libcsv's fields, or the block for a fast-path row */
+	char *base;
 	char *cells;
 	size_t cells_len, cells_cap;
 	size_t *off, *flen;
 	size_t nf, fcap;
 	int row_ready, nomem;
+	/* fast path: next quote and NUL in the block at or after qscan */
+	size_t qnext, znext, qscan;
+	int qok;
 	long cur_line;
 	/* header */
 	size_t ncols;
@@ -113,6 +123,7 @@ static whisker_status fill(whisker_csv *c, whisker_error *err)
 	}
 	c->pos = 0;
 	c->len = keep;
+	c->qok = 0;
 	while (!c->eof && (c->len == 0 || (!c->started && c->len < 3) ||
 	                   (c->len == 1 && keep))) {
 		ssize_t r = read(c->fd, c->buf + c->len, BLOCK - c->len);
@@ -155,6 +166,22 @@ static whisker_status fill(whisker_csv *c, whisker_error *err)
 
 /* ---- libcsv callbacks -------------------------------------------------- */
 
+static int grow_fields(whisker_csv *c)
+{
+	size_t n = c->fcap ? 2 * c->fcap : 16;
+	size_t *o = realloc(c->off, n * sizeof *o);
+	size_t *l = o ? realloc(c->flen, n * sizeof *l) : NULL;
+
+	if (o)
+		c->off = o;
+	if (!l)
+		return -1;
+	c->flen = l;
+	c->fcap = n;
+	return 0;
+}
+
+
 static void on_field(void *s, size_t len, void *data)
 {
 	whisker_csv *c = data;
@@ -165,18 +192,9 @@ static void on_field(void *s, size_t len, void *data)
 		++f, --len;
 	while (len > 0 && (f[len - 1] == ' ' || f[len - 1] == '\t'))
 		--len;
-	if (c->nf == c->fcap) {
-		size_t n = c->fcap ? 2 * c->fcap : 16;
-		size_t *o = realloc(c->off, n * sizeof *o);
-		size_t *l = o ? realloc(c->flen, n * sizeof *l) : NULL;
-		if (o)
-			c->off = o;
-		if (!l) {
-			c->nomem = 1;
-			return;
-		}
-		c->flen = l;
-		c->fcap = n;
+	if (c->nf == c->fcap && grow_fields(c) != 0) {
+		c->nomem = 1;
+		return;
 	}
 	if (c->cells_len + len + 1 > c->cells_cap) {
 		size_t n = c->cells_cap ? c->cells_cap : 256;
@@ -209,6 +227,65 @@ static void on_row(int term, void *data)
 static int in_quote(const struct csv_parser *p)
 {
 	return p->quoted && p->pstate == FIELD_BEGUN;
+}
+
+/* The fast path at a row start (buf[pos] not blank, not '#'): 1 when the
+ * row was taken, 0 to leave the line to libcsv. */
+static int fast_row(whisker_csv *c)
+{
+	unsigned char *b = c->buf + c->pos, *nl, *end, *p;
+	size_t avail = c->len - c->pos, body, n;
+
+	nl = memchr(b, '\n', avail);
+	if (!nl && !c->eof)
+		return 0; /* the line goes on in the next block */
+	n = nl ? (size_t)(nl - b) + 1 : avail;
+	body = nl ? n - 1 : n;
+	if (c->line_len + body > MAX_LINE)
+		return 0;
+	if (!c->qok || c->qnext < c->pos) {
+		unsigned char *q = memchr(b, '"', avail);
+		c->qnext = q ? (size_t)(q - c->buf) : c->len;
+	}
+	if (!c->qok || c->znext < c->pos) {
+		unsigned char *z = memchr(b, '\0', avail);
+		c->znext = z ? (size_t)(z - c->buf) : c->len;
+	}
+	c->qok = 1;
+	if (c->qnext < c->pos + n || c->znext < c->pos + n)
+		return 0;
+	if (body > 0 && b[body - 1] == '\r')
+		--body; /* CRLF */
+	end = b + body;
+	c->nf = 0;
+	for (p = b;;) {
+		unsigned char *comma = memchr(p, ',', (size_t)(end - p));
+		unsigned char *fe = comma ? comma : end, *f = p;
+		while (f < fe && (*f == ' ' || *f == '\t'))
+			++f;
+		while (fe > f && (fe[-1] == ' ' || fe[-1] == '\t'))
+			--fe;
+		if (c->nf == c->fcap && grow_fields(c) != 0)
+			return 0; /* libcsv will say "out of memory" */
+		c->off[c->nf] = (size_t)(f - b);
+		c->flen[c->nf] = (size_t)(fe - f);
+		c->nf++;
+		*fe = '\0'; /* a comma, a trimmed blank, CR, LF or the spare byte */
+		if (!comma)
+			break;
+		p = comma + 1;
+	}
+	c->base = (char *)b;
+	c->pos += n;
+	if (nl) {
+		c->line++;
+		c->line_len = 0;
+		c->at_bol = 1;
+	} else {
+		c->line_len += n;
+	}
+	c->cur_line = c->row_line;
+	return 1;
 }
 
 /* ---- rows -------------------------------------------------------------- */
@@ -268,6 +345,10 @@ static whisker_status read_row(whisker_csv *c, int *got, whisker_error *err)
 			}
 			c->row_line = c->line;
 			c->row_bytes = 0;
+			if (fast_row(c)) {
+				*got = 1;
+				return WHISKER_OK;
+			}
 			continue;
 		}
 		c->at_bol = 0;
@@ -316,6 +397,7 @@ static whisker_status read_row(whisker_csv *c, int *got, whisker_error *err)
 		if (c->row_ready) {
 			*got = 1;
 			c->cur_line = c->row_line;
+			c->base = c->cells;
 			return WHISKER_OK;
 		}
 	}
@@ -331,6 +413,7 @@ static whisker_status read_row(whisker_csv *c, int *got, whisker_error *err)
 	if (c->row_ready) {
 		*got = 1;
 		c->cur_line = c->row_line;
+		c->base = c->cells;
 	}
 	return WHISKER_OK;
 }
@@ -402,7 +485,7 @@ static whisker_status take_header(whisker_csv *c, whisker_error *err)
 	if (!c->raw || !c->name || !c->unit || !c->scale || !c->offset)
 		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 	for (i = 0; i < n; i++) {
-		const char *s = c->cells + c->off[i], *u;
+		const char *s = c->base + c->off[i], *u;
 		size_t nl, ul;
 		split_cell(s, c->flen[i], &nl, &u, &ul);
 		c->raw[i] = dupn(s, c->flen[i]);
@@ -445,7 +528,7 @@ whisker_status whisker_csv_open(whisker_csv **out, const char *path,
 	}
 	c = calloc(1, sizeof *c);
 	if (c) {
-		c->buf = malloc(BLOCK);
+		c->buf = malloc(BLOCK + 1); /* + a NUL after a last line */
 		c->path = strdup(path ? path : "<stdin>");
 	}
 	if (!c || !c->buf || !c->path ||
@@ -657,7 +740,7 @@ size_t whisker_csv_nfields(const whisker_csv *c) { return c->nf; }
 
 const char *whisker_csv_field(const whisker_csv *c, size_t col)
 {
-	return col < c->nf ? c->cells + c->off[col] : "";
+	return col < c->nf ? c->base + c->off[col] : "";
 }
 
 size_t whisker_csv_field_len(const whisker_csv *c, size_t col)
@@ -678,7 +761,7 @@ whisker_status whisker_csv_number(whisker_csv *c, size_t col, double *out,
 	if (col >= c->nf || col >= c->ncols)
 		return whisker_fail(err, WHISKER_EDATA, c->path, c->cur_line,
 		                    label(c, col, lb, sizeof lb), "missing cell");
-	f = c->cells + c->off[col];
+	f = c->base + c->off[col];
 	len = c->flen[col];
 	if (len == 0)
 		return whisker_fail(err, WHISKER_EDATA, c->path, c->cur_line,
