@@ -4,7 +4,14 @@
  *
  * usage: bench_csv [FILE [MB]]   (default /tmp/whisker-bench.csv, 100 MB)
  * The file is generated when missing or of another size: three numeric
- * columns t,theta,v of a ring-down log, written as a logger writes them. */
+ * columns t,theta,v of a ring-down log, written as a logger writes them.
+ *
+ *        bench_csv --log FILE...
+ * Lab-log reading as the programs do it: whisker_log_read of the columns
+ * t (or time, s), theta (rad) and, when present, v (V) into SI arrays with
+ * file lines; best of 3 runs of each file, from the page cache.  One line
+ * "log FILE MB ROWS WALL_S MB/s CPU_S MB/s" each (bench/run.sh sets
+ * pandas.read_csv beside it). */
 #include "whisker.h"
 
 #include <csv.h>
@@ -23,6 +30,15 @@ static double now(void)
 	struct timespec ts;
 
 	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* CPU seconds of this process: steadier than wall time on a busy host */
+static double cpu(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
 	return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
@@ -84,6 +100,55 @@ static double bench_raw(const char *path, size_t *bytes)
 	return now() - t0;
 }
 
+static const char *const t_alias[] = { "time", NULL };
+
+static int bench_log(int argc, char **argv)
+{
+	whisker_log_col spec[3] = {
+		{ .name = "t", .aliases = t_alias, .si_unit = "s", .required = 1 },
+		{ .name = "theta", .si_unit = "rad", .required = 1 },
+		{ .name = "v", .si_unit = "V" },
+	};
+	for (int i = 0; i < argc; i++) {
+		whisker_log lg;
+		whisker_error e;
+		size_t bytes, n = 0;
+		double best = INFINITY, bcpu = INFINITY, sum = 0;
+		struct stat sb;
+		char m[1200];
+
+		if (stat(argv[i], &sb) != 0) {
+			perror(argv[i]);
+			return 1;
+		}
+		bench_raw(argv[i], &bytes); /* into the page cache */
+		for (int k = 0; k < 3; k++) {
+			double t0 = now(), c0 = cpu(), t, tc;
+			if (whisker_log_read(argv[i], spec, 3, NULL, &lg, &e) != WHISKER_OK) {
+				whisker_error_format(&e, m, sizeof m);
+				fprintf(stderr, "bench_csv: %s\n", m);
+				return 1;
+			}
+			t = now() - t0;
+			tc = cpu() - c0;
+			if (t < best)
+				best = t;
+			if (tc < bcpu)
+				bcpu = tc;
+			n = lg.n;
+			sum = 0;
+			for (size_t j = 0; j < n; j++)
+				sum += lg.col[1][j];
+			whisker_log_free(&lg);
+		}
+		printf("log %s %.3f %zu %.4f %.1f %.4f %.1f (checksum %.10g)\n", argv[i],
+		       sb.st_size / 1e6, n, best, sb.st_size / 1e6 / best, bcpu,
+		       sb.st_size / 1e6 / bcpu, sum);
+	}
+	whisker_units_free();
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
 	const char *path = argc > 1 ? argv[1] : "/tmp/whisker-bench.csv";
@@ -97,6 +162,8 @@ int main(int argc, char **argv)
 	int got;
 	char m[1200];
 
+	if (argc > 1 && !strcmp(argv[1], "--log"))
+		return bench_log(argc - 2, argv + 2);
 	if (stat(path, &sb) != 0 || fabs(sb.st_size - mb * 1e6) > 1e5) {
 		fprintf(stderr, "bench_csv: writing %.0f MB to %s\n", mb, path);
 		if (generate(path, mb) != 0 || stat(path, &sb) != 0) {

@@ -65,7 +65,23 @@ done
 echo
 echo "== CSV reading"
 "$B/bench/bench_csv" "$tmp/read.csv" 100
-rm -f "$tmp/read.csv"
+
+echo
+echo "== lab-log reading: whisker_log_read beside pandas.read_csv (best of 3, same run)"
+"$BIN/whisker-gen" impulse n=1000000 >"$tmp/impulse.csv"
+"$B/bench/bench_csv" --log "$tmp/impulse.csv" "$tmp/read.csv" >"$tmp/log.txt" 2>&1 ||
+	echo "bench_csv --log failed: $(cat "$tmp/log.txt")"
+$PY bench/bench_csv.py "$tmp/impulse.csv" "$tmp/read.csv" >>"$tmp/log.txt" 2>&1 ||
+	echo "pandas peer failed: $(tail -3 "$tmp/log.txt")"
+awk -v imp="$tmp/impulse.csv" '
+	$1 == "log" || $1 == "pandas" {
+		name = $2 == imp ? "impulse log, 1e6 rows" : "100 MB ring-down log"
+		who = $1 == "log" ? "whisker_log_read" : "pandas.read_csv"
+		printf "%-22s %-17s %7.1f MB %8d rows %7.3f s %7.1f MB/s  (CPU %6.3f s, %7.1f MB/s)\n", name, who, $3, $4, $5, $6, $7, $8
+		key = $2; if ($1 == "log") w[key] = $6; else p[key] = $6
+	}
+	END { for (k in w) if (k in p) printf "ratio whisker/pandas (MB/s), %s: %.2fx\n", k == imp ? "impulse log" : "100 MB log", w[k] / p[k] }' "$tmp/log.txt"
+rm -f "$tmp/read.csv" "$tmp/impulse.csv" "$tmp/log.txt"
 
 echo
 echo "== impulse fit against log length"
