@@ -34,7 +34,8 @@ typedef enum {
 	WHISKER_ECANTCREAT,  /* cannot create output (exit 73)              */
 	WHISKER_EIO,         /* read or write error (exit 74)               */
 	WHISKER_ENOMEM,      /* out of memory (exit 71)                     */
-	WHISKER_EINTERNAL    /* bug or library failure (exit 70)            */
+	WHISKER_EINTERNAL,   /* bug or library failure (exit 70)            */
+	WHISKER_EUNAVAILABLE /* a needed program is missing, e.g. gnuplot (69) */
 } whisker_status;
 
 /* Where and what.  Empty strings / 0 mean "not applicable". */
@@ -46,7 +47,7 @@ typedef struct whisker_error {
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
-/* sysexits.h code for a status (0, 1, 64, 65, 66, 70, 71, 73, 74). */
+/* sysexits.h code for a status (0, 1, 64, 65, 66, 69, 70, 71, 73, 74). */
 int whisker_exit_code(whisker_status st);
 /* Clear an error record. */
 void whisker_error_clear(whisker_error *err);
@@ -196,6 +197,46 @@ whisker_status whisker_writer_close(whisker_writer *w, int commit,
                                     whisker_error *err);
 
 /* ------------------------------------------------------------------ */
+/* Output column tables                                                */
+/* ------------------------------------------------------------------ */
+
+/* One output column of a result struct: its name (header, JSON key), SI
+ * unit ("1" dimensionless, NULL for text), help line, and where its value
+ * lies in the struct.  A table of these drives a program's header, its
+ * row writer, the OUTPUT list of --help and the man-page check. */
+typedef enum {
+	WHISKER_COL_NUM = 0, /* double; non-finite: empty cell / null        */
+	WHISKER_COL_COUNT,   /* size_t                                       */
+	WHISKER_COL_INT,     /* int                                          */
+	WHISKER_COL_TEXT,    /* char array in the struct                     */
+	WHISKER_COL_STRP,    /* const char * (NULL: empty)                   */
+	WHISKER_COL_ENUM,    /* int index into names[]                       */
+	WHISKER_COL_WARN     /* whisker_warnings: "W01:severe;W07"            */
+} whisker_col_kind;
+
+typedef struct {
+	const char *name;
+	const char *unit;
+	const char *help;
+	whisker_col_kind kind;
+	size_t offset;
+	size_t when;               /* 1 + offset of an int flag that must be
+	                            * nonzero for a value (else empty); 0: always */
+	const char *const *names;  /* WHISKER_COL_ENUM: the value names       */
+} whisker_column;
+
+/* Write the cell of column c for the struct at rec. */
+void whisker_writer_column(whisker_writer *w, const whisker_column *c,
+                           const void *rec);
+/* The value of a numeric column (NUM, COUNT, INT; NAN otherwise or when
+ * its flag is off). */
+double whisker_column_value(const whisker_column *c, const void *rec);
+/* Header text of a column: "fn", or with units != 0 "fn[Hz]" (no unit
+ * for text and dimensionless columns; the CSV reader reads it back). */
+void whisker_column_header(const whisker_column *c, int units, char *buf,
+                           size_t size);
+
+/* ------------------------------------------------------------------ */
 /* Design parameters (MODEL.md sections 1, 4, 9)                       */
 /* ------------------------------------------------------------------ */
 
@@ -296,6 +337,35 @@ const char *whisker_preset_name(size_t i);
 const char *whisker_preset_help(size_t i);
 /* The default whisker diameter of MODEL.md section 0 item 2. */
 double whisker_default_diameter(void);
+
+/* Design rows of a CSV file (batch input): columns named by parameter
+ * (units in headers converted), u_NAME uncertainty columns, preset and
+ * medium columns. */
+#define WHISKER_MAX_PARAMS 64
+typedef struct {
+	long param_col[WHISKER_MAX_PARAMS]; /* column of parameter id, -1    */
+	long u_col[WHISKER_MAX_PARAMS];     /* column of u_NAME, -1          */
+	long preset_col, medium_col;
+	size_t known;           /* parameter, preset and medium columns found */
+	int has_u;
+	whisker_design base;    /* a row's design without a preset cell       */
+	const double *u_base;   /* uncertainties without a u_ cell (NULL: 0)  */
+	/* the design of a row whose preset cell says preset (the caller's
+	 * options applied on top); remembered for the next rows */
+	whisker_status (*preset_base)(void *ctx, const char *preset,
+	                              whisker_design *d, whisker_error *err);
+	void *ctx;
+	whisker_design row_base;
+	char row_preset[64];
+} whisker_design_map;
+/* Map the columns of csv's header (the callbacks and base stay). */
+whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
+                                         whisker_error *err);
+/* The design (and, when u != NULL, the uncertainties by parameter id) of
+ * the current row.  Bad cells: WHISKER_EDATA with file, line, column. */
+whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
+                                      whisker_design *d, double *u,
+                                      whisker_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (MODEL.md sections 2, 4, 6, 7)                          */
@@ -542,6 +612,10 @@ void whisker_materials_free(whisker_material *m);
 /* Default location of the shipped library: $WHISKER_MATERIALS if set, else
  * the compiled-in data directory (WHISKER_DATADIR "/materials.csv"). */
 const char *whisker_materials_default_path(void);
+/* The library a program should read: $WHISKER_MATERIALS, the installed
+ * file, or data/materials.csv beside a program run from the build tree
+ * (buf holds that path). */
+const char *whisker_materials_locate(char *buf, size_t size);
 
 typedef enum {
 	WHISKER_RANK_OK = 0,      /* ranked                                   */
@@ -814,6 +888,17 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
                                   double u_J_geom, double b2ell2,
                                   whisker_module_fit *m, whisker_error *err);
 
+/* ------------------------------------------------------------------ */
+/* Output columns of the results (see "Output column tables" above)    */
+/* ------------------------------------------------------------------ */
+
+/* The columns of whisker_rd_fit, whisker_scale_fit and
+ * whisker_module_fit, in output order; *n is set to the count. */
+const whisker_column *whisker_rd_columns(size_t *n);
+const whisker_column *whisker_scale_columns(size_t *n);
+const whisker_column *whisker_module_columns(size_t *n);
+/* The columns of whisker_prediction (the whisker_output_* table). */
+const whisker_column *whisker_prediction_columns(size_t *n);
 
 /* ------------------------------------------------------------------ */
 /* Lab-log reader: named columns in SI, with file lines               */
