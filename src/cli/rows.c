@@ -239,8 +239,8 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	whisker_error_clear(&err);
 	if ((lo = preflight(c, row, ctx, &err)) != 0) {
-		char msg[sizeof err.msg];
-		snprintf(msg, sizeof msg, "%s", err.msg);
+		char msg[1200];
+		whisker_error_format(&err, msg, sizeof msg);   /* "length: must be ..." */
 		whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what, (unsigned long long)lo, msg);
 		return cli_usage_fail(c, &err);
 	}
@@ -318,8 +318,10 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 			err = bp->err;
 			st = bp->fail_st;
 		} else {
+			char msg[1200];
+			whisker_error_format(&bp->err, msg, sizeof msg);
 			st = whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what,
-			                  (unsigned long long)bp->fail_row + 1, bp->err.msg);
+			                  (unsigned long long)bp->fail_row + 1, msg);
 		}
 	}
 	/* merge the warning counts; the first row of each code gives the text */
@@ -388,9 +390,13 @@ typedef struct {
 /* Copy of a message, so that err can be refilled from it. */
 static whisker_status fail_at(whisker_error *err, whisker_status st, const whisker_csv *csv)
 {
-	char msg[sizeof err->msg];
+	char msg[sizeof err->msg], col[sizeof err->column];
+	int param = err->param;   /* about a parameter: name its column */
 	snprintf(msg, sizeof msg, "%s", err->msg);
-	return whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), NULL, "%s", msg);
+	snprintf(col, sizeof col, "%s", err->column);
+	st = whisker_fail(err, st, whisker_csv_path(csv), whisker_csv_line(csv), param ? col : NULL, "%s", msg);
+	err->param = param;
+	return st;
 }
 
 static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void *ctx,
