@@ -1045,7 +1045,8 @@ whisker_status whisker_log_open(whisker_log_stream **s, const char *path,
  * end.  Skipped rows are not returned. */
 whisker_status whisker_log_next(whisker_log_stream *s, int *got,
                                 double *values, whisker_error *err);
-/* The current row's text of spec j ("" when absent). */
+/* The current row's text of spec j ("" when absent), valid until the
+ * next whisker_log_next. */
 const char *whisker_log_text(const whisker_log_stream *s, size_t j);
 /* File line of the current row. */
 long whisker_log_line(const whisker_log_stream *s);
