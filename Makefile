@@ -56,7 +56,7 @@ $(B)/gen/presets.inc: data/modules.csv tools/gen-presets.awk
 	@mkdir -p $(@D)
 	awk -f tools/gen-presets.awk data/modules.csv > $@.tmp && mv $@.tmp $@
 $(B)/obj/lib/params.o: $(B)/gen/presets.inc
-$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/frame.h
+$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/frame.h src/cli/cleanup.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Isrc/cli $(CFLAGS) -c -o $@ $<
 $(B)/libwhisker.a: $(LIB_OBJ)

@@ -259,9 +259,8 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		parts[k].what = what;
 		if (jobs == 1)
 			parts[k].w = c->w;
-		else if ((st = whisker_writer_open_mem(&parts[k].w, c->format, c->precision)) != WHISKER_OK ||
-		         (st = whisker_writer_header(parts[k].w, L->nsel, (const char *const *)L->hdr)) != WHISKER_OK)
-			st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		else if ((st = whisker_writer_open_mem(&parts[k].w, c->format, c->precision, &err)) == WHISKER_OK)
+			st = whisker_writer_header(parts[k].w, L->nsel, (const char *const *)L->hdr, &err);
 	}
 	/* Rounds: thread k formats block k of a round into memory; while the
 	 * workers do a round the main thread writes the previous one out, in

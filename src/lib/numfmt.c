@@ -465,7 +465,8 @@ static int eisel_lemire(uint64_t w, long q, double *out)
 }
 
 /* strtod on a NUL-terminated span already known to be a valid decimal;
- * overflow is an error, underflow (to subnormal or zero) is not. */
+ * overflow is an error (errno ERANGE), underflow (to subnormal or zero)
+ * is not. */
 static int parse_slow(const char *s, const char *end, double *out)
 {
 	char *stop;
@@ -476,7 +477,7 @@ static int parse_slow(const char *s, const char *end, double *out)
 	v = strtod(s, &stop);
 	if (stop != end || (errno == ERANGE && fabs(v) == HUGE_VAL) ||
 	    !isfinite(v)) {
-		errno = saved;
+		errno = stop == end ? ERANGE : saved;
 		return -1;
 	}
 	errno = saved;
