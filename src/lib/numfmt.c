@@ -559,8 +559,10 @@ static int parse_fast(const char *p, const char *end, double *out)
 		}
 		if (!eisel_lemire(m, e10, &v))
 			return 0;
-		if (isinf(v))
-			return -1; /* overflow, as strtod's ERANGE */
+		if (isinf(v)) {
+			errno = ERANGE; /* overflow, as parse_slow says it */
+			return -1;
+		}
 		*out = neg ? -v : v;
 		return 1;
 	}

@@ -1,7 +1,8 @@
 /*
  * test_parse.c - the number reader's exact paths (Clinger, Eisel-Lemire)
  * against glibc's strtod, which is correctly rounded: millions of random
- * decimal strings, bit for bit, overflow refused where strtod says ERANGE.
+ * decimal strings, bit for bit, overflow refused (errno ERANGE) where
+ * strtod says ERANGE.
  *
  * Families: short decimals (1-19 digits, any point, exponents near 0 and
  * across the whole range), long mantissas (20-40 digits: the strtod
@@ -46,17 +47,21 @@ static void check(const char *s)
 	char field[128];
 	size_t len = strlen(s);
 	double want, v = 0, w = 0;
-	int over, r, rn;
+	int over, r, rn, e1, e2;
 
 	errno = 0;
 	want = strtod(s, NULL);
 	over = errno == ERANGE && fabs(want) == HUGE_VAL;
+	errno = 0;
 	r = whisker_parse_double(s, &v);
+	e1 = errno;
 	memcpy(field, s, len);
 	memcpy(field + len, "9,x", 4); /* the _n variant must stop at len */
+	errno = 0;
 	rn = whisker_parse_double_n(field, len, &w);
+	e2 = errno;
 	n_checked++;
-	if (over ? (r != -1 || rn != -1) :
+	if (over ? (r != -1 || rn != -1 || e1 != ERANGE || e2 != ERANGE) :
 	    (r != 0 || rn != 0 || bits(v) != bits(want) || bits(w) != bits(want))) {
 		if (n_bad++ < 8)
 			printf("# \"%s\": got %d %.17g / %d %.17g, strtod %.17g%s\n", s, r, v,
