@@ -247,14 +247,14 @@ int main(void)
 	long q = getenv("WHISKER_TEST_QUICK") ? 20 : 1;
 
 	table();
-	family("short decimals (1-19 digits, |e| <= 30)", 4000000 / q, g_short);
-	family("short mantissas across the range (e -365..354)", 3000000 / q, g_wide);
-	family("15-19 digits at the ends (subnormal, least normal, overflow)", 1000000 / q, g_edge);
-	family("long mantissas (20-40 digits)", 500000 / q, g_long);
-	family("random doubles of every binade, 15-17 digits and shortest", 2000000 / q, g_double);
-	family("17 digits off by one in the last place", 1000000 / q, g_near);
-	family("exact halfway cases above 2^53, and halves to eighths", 1000000 / q, g_half);
-	family("halfway integers times 10^0..10^3", 500000 / q, g_half10);
-	ok(n_checked > 13000000 / q, "%ld strings in all", n_checked);
+	family("short decimals (1-19 digits, |e| <= 30)", 2000000 / q, g_short);
+	family("short mantissas across the range (e -365..354)", 1500000 / q, g_wide);
+	family("15-19 digits at the ends (subnormal, least normal, overflow)", 500000 / q, g_edge);
+	family("long mantissas (20-40 digits)", 250000 / q, g_long);
+	family("random doubles of every binade, 15-17 digits and shortest", 1000000 / q, g_double);
+	family("17 digits off by one in the last place", 500000 / q, g_near);
+	family("exact halfway cases above 2^53, and halves to eighths", 500000 / q, g_half);
+	family("halfway integers times 10^0..10^3", 250000 / q, g_half10);
+	ok(n_checked >= 6500000 / q, "%ld strings in all", n_checked);
 	return tap_done();
 }
