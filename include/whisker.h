@@ -1411,6 +1411,12 @@ whisker_status whisker_lowpass_feed(whisker_lowpass_stream *s, double t,
 whisker_status whisker_lowpass_filtfilt(const whisker_lowpass *lp,
                                         const double *x, double *y, size_t n,
                                         whisker_error *err);
+/* A whole timed record low-passed with zero phase: the rate fs, or (fs
+ * NAN or <= 0) whisker_sample_rate of t (t NULL: WHISKER_EDATA), then
+ * whisker_lowpass_design and whisker_lowpass_filtfilt. */
+whisker_status whisker_lowpass_record(int order, double fc, double fs,
+                                      const double *t, const double *x,
+                                      double *y, size_t n, whisker_error *err);
 /* Magnitude and phase (rad) of one causal pass at frequency f, Hz. */
 void whisker_lowpass_response(const whisker_lowpass *lp, double f,
                               double *mag, double *phase);

@@ -453,7 +453,6 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 	};
 	int lp = isfinite(o->lowpass);
 	whisker_apply_row r = { .has_flag = isfinite(inv->U_min), .has_filter = lp };
-	whisker_lowpass F;
 	whisker_status st;
 	double fs = o->rate, x[2];
 	if (lp && !o->causal && strcmp(path, "-")) {
@@ -462,13 +461,9 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 		double *y = NULL;
 		if ((st = read_log(o, path, c, 2, 0, &log, err)))
 			return st;
-		if (!isfinite(fs))
-			st = log.col[0] ? whisker_log_locate(&log, whisker_sample_rate(log.col[0], log.n, 0, &fs, err), err)
-			     : whisker_fail(err, WHISKER_EDATA, log.path, log.header_line, NULL, "the low-pass needs a time column or --sample-rate");
-		if (!st && !(y = malloc((log.n + 1) * sizeof *y)))
-			st = whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-		if (!st && !(st = whisker_lowpass_design(&F, o->order, o->lowpass, fs, err)))
-			st = whisker_lowpass_filtfilt(&F, log.col[1], y, log.n, err);
+		st = (y = malloc((log.n + 1) * sizeof *y)) ? whisker_log_locate(&log, whisker_lowpass_record(o->order,
+		     o->lowpass, fs, log.col[0], log.col[1], y, log.n, err), err)
+		     : whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 		for (size_t i = 0; !st && i < log.n; i++) {
 			r.t = log.col[0] ? log.col[0][i] : NAN;
 			r.v = log.col[1][i];

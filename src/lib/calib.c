@@ -1280,6 +1280,21 @@ whisker_status whisker_lowpass_filtfilt(const whisker_lowpass *lp_in,
 	return WHISKER_OK;
 }
 
+whisker_status whisker_lowpass_record(int order, double fc, double fs,
+                                      const double *t, const double *x,
+                                      double *y, size_t n, whisker_error *err)
+{
+	whisker_lowpass lp;
+	whisker_status st = WHISKER_OK;
+
+	if (!(fs > 0))
+		st = t ? whisker_sample_rate(t, n, 0, &fs, err)
+		       : whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL, "the low-pass needs a time column or --sample-rate");
+	if (!st)
+		st = whisker_lowpass_design(&lp, order, fc, fs, err);
+	return st ? st : whisker_lowpass_filtfilt(&lp, x, y, n, err);
+}
+
 void whisker_lowpass_response(const whisker_lowpass *lp, double f,
                               double *mag, double *phase)
 {

@@ -520,6 +520,17 @@ static void test_lowpass(void)
 		for (int i = 0; i < 201; i++)
 			tt[i] = 0.01 * i + (i >= 150 ? 0.01 : 0);
 		ok(whisker_sample_rate(tt, 150, 0, &fs, &e) == WHISKER_OK && fabs(fs - 100) < 1e-9, "uniform record: 100 Hz");
+		{
+			double xx[150], y1[150], y2[150];
+			for (int i = 0; i < 150; i++)
+				xx[i] = cos(0.3 * i);
+			whisker_lowpass_design(&lp, 2, 10, 100, &e);
+			whisker_lowpass_filtfilt(&lp, xx, y1, 150, &e);
+			ok(whisker_lowpass_record(2, 10, NAN, tt, xx, y2, 150, &e) == WHISKER_OK && !memcmp(y1, y2, sizeof y1),
+			   "a timed record: the rate from its times, then filtfilt");
+			ok(whisker_lowpass_record(2, 10, NAN, NULL, xx, y2, 150, &e) == WHISKER_EDATA, "no times and no rate refused");
+		}
+
 		ok(whisker_sample_rate(tt, 201, 0, &fs, &e) == WHISKER_EDATA && e.line == 151, "a missing sample named by its index");
 	}
 	ok(whisker_lowpass_design(&lp, 0, 10, 100, &e) == WHISKER_EUSAGE &&
