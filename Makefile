@@ -54,9 +54,9 @@ $(B)/obj/lib/%.o: src/lib/%.c include/whisker.h $(wildcard include/*.h src/lib/*
 # the presets come from the shipped data/modules.csv (single source)
 $(B)/gen/presets.inc: data/modules.csv tools/gen-presets.awk
 	@mkdir -p $(@D)
-	awk -f tools/gen-presets.awk data/modules.csv > $@
+	awk -f tools/gen-presets.awk data/modules.csv > $@.tmp && mv $@.tmp $@
 $(B)/obj/lib/params.o: $(B)/gen/presets.inc
-$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/frame.h
+$(B)/obj/cli/%.o: src/cli/%.c include/whisker.h src/cli/common.h src/cli/frame.h src/cli/cleanup.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) -Isrc/cli $(CFLAGS) -c -o $@ $<
 $(B)/libwhisker.a: $(LIB_OBJ)
@@ -78,7 +78,7 @@ $(B)/whisker.pc: whisker.pc.in Makefile $(B)/prefix
 $(B)/bin/%: $(B)/obj/cli/%.o $(CLI_COMMON) $(B)/libwhisker.a
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS) -o $@ $< $(CLI_COMMON) $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)
-$(B)/tests/%: tests/unit/%.c tests/unit/tap.h $(B)/libwhisker.a $(wildcard include/*.h)
+$(B)/tests/%: tests/unit/%.c tests/unit/tap.h $(B)/libwhisker.a $(wildcard include/*.h) $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)
 
@@ -88,7 +88,7 @@ $(B)/bench/%: bench/%.c $(B)/libwhisker.a
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS)
 # seeded generator of the synthetic logs (closed forms, no libwhisker)
-$(B)/bin/whisker-gen: tests/gen/whisker-gen.c $(wildcard tests/gen/synth*.h)
+$(B)/bin/whisker-gen: tests/gen/whisker-gen.c $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< -lm
 
@@ -110,7 +110,7 @@ deps-bench:
 demo: all
 	@sh examples/demo.sh $(B)/bin
 
-bench: all $(BENCHES) deps-bench
+bench: all $(BENCHES) $(B)/bin/whisker-gen deps-bench
 	@sh bench/run.sh $(B)
 
 # libFuzzer over the CSV reader and the number and unit parsers (clang):
@@ -133,6 +133,8 @@ figures: all
 	$(B)/bin/whisker-fit impulse --preset EF10 --medium water --plot $(B)/figures/impulse-ef10.svg -o /dev/null data/impulse-ef10.csv
 	$(B)/bin/whisker-fit module --preset EF10 --medium water --scale data/scale-ef10.csv \
 		--impulse data/impulse-ef10.csv --plot $(B)/figures/module-ef10.png -o /dev/null
+	$(B)/bin/whisker-calib bench --preset EF10 --plot $(B)/figures/bench-ef10.svg -o /dev/null data/bench-ef10.csv
+	$(B)/bin/whisker-calib tow --preset EF10 --bench data/bench-ef10.csv --plot $(B)/figures/tow-ef10.svg -o /dev/null data/tow-ef10.csv
 	@echo "figures in $(B)/figures/"
 
 install: all

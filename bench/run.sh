@@ -65,7 +65,23 @@ done
 echo
 echo "== CSV reading"
 "$B/bench/bench_csv" "$tmp/read.csv" 100
-rm -f "$tmp/read.csv"
+
+echo
+echo "== lab-log reading: whisker_log_read beside pandas.read_csv (best of 3, same run)"
+"$BIN/whisker-gen" impulse n=1000000 >"$tmp/impulse.csv"
+"$B/bench/bench_csv" --log "$tmp/impulse.csv" "$tmp/read.csv" >"$tmp/log.txt" 2>&1 ||
+	echo "bench_csv --log failed: $(cat "$tmp/log.txt")"
+$PY bench/bench_csv.py "$tmp/impulse.csv" "$tmp/read.csv" >>"$tmp/log.txt" 2>&1 ||
+	echo "pandas peer failed: $(tail -3 "$tmp/log.txt")"
+awk -v imp="$tmp/impulse.csv" '
+	$1 == "log" || $1 == "pandas" {
+		name = $2 == imp ? "impulse log, 1e6 rows" : "100 MB ring-down log"
+		who = $1 == "log" ? "whisker_log_read" : "pandas.read_csv"
+		printf "%-22s %-17s %7.1f MB %8d rows %7.3f s %7.1f MB/s  (CPU %6.3f s, %7.1f MB/s)\n", name, who, $3, $4, $5, $6, $7, $8
+		key = $2; if ($1 == "log") w[key] = $6; else p[key] = $6
+	}
+	END { for (k in w) if (k in p) printf "ratio whisker/pandas (MB/s), %s: %.2fx\n", k == imp ? "impulse log" : "100 MB log", w[k] / p[k] }' "$tmp/log.txt"
+rm -f "$tmp/read.csv" "$tmp/impulse.csv" "$tmp/log.txt"
 
 echo
 echo "== impulse fit against log length"
@@ -81,6 +97,28 @@ for args in "--preset EF10" "--preset EF10 --modulus 3psi --length 6.7in"; do
 	e=$(date +%s.%N)
 	awk -v s="$s" -v e="$e" -v a="$args" 'BEGIN { printf "%-48s %.2f ms\n", a, (e - s) * 1000 / 200 }'
 done
+
+echo
+echo "== whisker-calib apply: a voltage stream to theta, U, u_U (output to /dev/null)"
+if [ -x "$BIN/whisker-gen" ]; then
+	"$BIN/whisker-calib" tow --preset EF10 --bench data/bench-ef10.csv data/tow-ef10.csv -o "$tmp/cal.csv"
+	printf "%-10s %8s %12s %14s\n" rows seconds "M rows/s" "peak RSS MB"
+	for n in 100000 1000000 10000000; do
+		"$BIN/whisker-gen" stream n=$n fs=1000 noise=2e-5 >"$out/s.csv"
+		runs=3; [ $n -ge 10000000 ] && runs=1
+		best=
+		for i in $(seq $runs); do
+			s=$(date +%s.%N); "$BIN/whisker-calib" apply "$tmp/cal.csv" "$out/s.csv" >/dev/null; e=$(date +%s.%N)
+			best=$(awk -v s="$s" -v e="$e" -v b="$best" 'BEGIN { t = e - s; if (b != "" && b < t) t = b; printf "%.4f", t }')
+		done
+		m=$(rss "$BIN/whisker-calib" apply "$tmp/cal.csv" "$out/s.csv")
+		awk -v n="$n" -v t="$best" -v m="$m" 'BEGIN { printf "%-10d %8.3f %12.3f %14s\n", n, t, n / t / 1e6, m }'
+	done
+	s=$(date +%s.%N); "$BIN/whisker-calib" apply --lowpass 50 --causal "$tmp/cal.csv" "$out/s.csv" >/dev/null; e=$(date +%s.%N)
+	m=$(rss "$BIN/whisker-calib" apply --lowpass 50 --causal "$tmp/cal.csv" "$out/s.csv")
+	awk -v s="$s" -v e="$e" -v m="$m" 'BEGIN { printf "1e7 rows, causal 2nd-order low-pass: %.3f s, %.3f M rows/s, peak RSS %s MB\n", e - s, 1e7 / (e - s) / 1e6, m }'
+	rm -f "$out/s.csv"
+fi
 
 echo
 echo "== simulation: EF10 sine at f_r from rest, 100 s, 1 kHz output (1e5 rows); a 1e5-sample flow record"

@@ -44,6 +44,11 @@ typedef struct whisker_error {
 	long line;
 	char column[128];
 	char msg[768];
+	/* 1: the message is about a parameter, and column holds its name in
+	 * option spelling ("boundary-constant", "u-modulus", "target-fr"),
+	 * not a file's column; the caller adds "--" or the batch column.
+	 * Set by whisker_fail_param. */
+	int param;
 } whisker_error;
 
 const char *whisker_strerror(whisker_status st);
@@ -60,7 +65,18 @@ whisker_status whisker_fail(whisker_error *err, whisker_status st,
 	__attribute__((format(printf, 6, 7)))
 #endif
 	;
-/* "file:line: column "c": message" (only the parts that are set). */
+/* The same about parameter name (option spelling): err->column = name,
+ * err->param = 1, no file or line.  The message says what is wrong with
+ * the value, without the name: "must be positive, got -1". */
+whisker_status whisker_fail_param(whisker_error *err, whisker_status st,
+                                  const char *name, const char *fmt, ...)
+#if defined(__GNUC__)
+	__attribute__((format(printf, 4, 5)))
+#endif
+	;
+/* "file:line: column "c": message" (only the parts that are set).  For a
+ * parameter message (err->param): "name: message" without a file, and
+ * column "name" with the batch spelling (- as _) with one. */
 void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* ------------------------------------------------------------------ */
@@ -69,7 +85,8 @@ void whisker_error_format(const whisker_error *err, char *buf, size_t size);
 
 /* Parse the whole of s (surrounding ASCII spaces allowed) as a finite
  * decimal double.  Rejects empty, hex, inf, nan, trailing garbage and
- * overflow.  Returns 0 on success, -1 otherwise (out untouched). */
+ * overflow.  Returns 0 on success, -1 otherwise (out untouched; errno
+ * ERANGE when the number is well formed but too large for a double). */
 int whisker_parse_double(const char *s, double *out);
 int whisker_parse_double_n(const char *s, size_t len, double *out);
 
@@ -163,22 +180,31 @@ typedef enum {
 typedef struct whisker_writer whisker_writer;
 
 /* path NULL or "-": standard output; else a temporary file beside path,
- * renamed over it by whisker_writer_close(w, 1, ...).  precision as in
- * whisker_format_double. */
+ * renamed over it by whisker_writer_close(w, 1, ...).  Symbolic links are
+ * followed: the temporary file goes beside the final target, which is
+ * replaced and keeps its mode (and, where permitted, owner and group); an
+ * existing target that is not a regular file (device, FIFO, socket, or
+ * standard output under another name) is written in place.  precision as
+ * in whisker_format_double. */
 whisker_status whisker_writer_open(whisker_writer **out, const char *path,
                                    whisker_format fmt, int precision,
                                    whisker_error *err);
 /* Column names; csv/tsv print the header line, json keeps the keys. */
 whisker_status whisker_writer_header(whisker_writer *w, size_t n,
-                                     const char *const *names);
+                                     const char *const *names,
+                                     whisker_error *err);
 void whisker_writer_num(whisker_writer *w, double x); /* non-finite: empty/null */
 /* n numbers as n fields: the same output as n whisker_writer_num calls,
  * with one buffer reservation (the hot path of sweeps). */
 void whisker_writer_nums(whisker_writer *w, const double *x, size_t n);
 void whisker_writer_str(whisker_writer *w, const char *s);  /* text field */
-void whisker_writer_raw(whisker_writer *w, const char *s, size_t len); /* echoed input cell: json number if numeric */
+/* echoed input cell: json number if numeric; in json, bytes that are not
+ * UTF-8 become U+FFFD (as in every json string) */
+void whisker_writer_raw(whisker_writer *w, const char *s, size_t len);
 void whisker_writer_null(whisker_writer *w); /* empty cell / null */
 whisker_status whisker_writer_endrow(whisker_writer *w, whisker_error *err);
+/* Pass the rows written so far on to the file or pipe (fflush). */
+whisker_status whisker_writer_flush(whisker_writer *w, whisker_error *err);
 /* csv/tsv: take the column names of the next whisker_writer_header but
  * print no header line (the later parts of a sharded output). */
 void whisker_writer_hide_header(whisker_writer *w);
@@ -187,7 +213,7 @@ void whisker_writer_hide_header(whisker_writer *w);
  * empties it; whisker_writer_bytes appends such bytes to another writer.
  * Close a memory writer with whisker_writer_close(w, 0, NULL). */
 whisker_status whisker_writer_open_mem(whisker_writer **out, whisker_format fmt,
-                                       int precision);
+                                       int precision, whisker_error *err);
 const char *whisker_writer_mem(whisker_writer *w, size_t *len);
 void whisker_writer_mem_reset(whisker_writer *w);
 void whisker_writer_bytes(whisker_writer *w, const char *s, size_t len);
@@ -304,14 +330,26 @@ typedef struct whisker_design {
 	unsigned char src[64]; /* source of each vocabulary entry (by id)  */
 } whisker_design;
 
+/* Domain of a vocabulary parameter, checked by whisker_param_check. */
+typedef enum {
+	WHISKER_DOM_FINITE = 0, /* any finite value (speed: a sign is a direction) */
+	WHISKER_DOM_POSITIVE,   /* > 0                                          */
+	WHISKER_DOM_NONNEG,     /* >= 0                                         */
+	WHISKER_DOM_FRACTION    /* strictly between 0 and 1                     */
+} whisker_domain;
+
 /* Parameter vocabulary: one table drives options, batch columns, JSON keys,
- * --help and the man page (SPEC.md "One vocabulary"). */
+ * --help and the man page (SPEC.md "One vocabulary").  Ids are the
+ * WHISKER_P_* constants. */
 typedef struct {
 	const char *name;    /* option name: "membrane-thickness"          */
 	const char *column;  /* batch column / JSON key: "membrane_thickness" */
-	const char *si_unit; /* "m", "Pa", "1" (dimensionless) ...          */
+	const char *si_unit; /* "m", "Pa", "1" (dimensionless, no angle) ... */
 	const char *help;    /* one line                                    */
 	size_t offset;       /* offset of the double in whisker_design      */
+	whisker_domain domain;
+	int optional;        /* NAN means "not given" (e.g. tip-diameter)   */
+	int at_most;         /* id of a parameter it must not exceed, or -1 */
 } whisker_param_info;
 
 size_t whisker_param_count(void);
@@ -337,6 +375,35 @@ const char *whisker_preset_name(size_t i);
 const char *whisker_preset_help(size_t i);
 /* The default whisker diameter of MODEL.md section 0 item 2. */
 double whisker_default_diameter(void);
+
+/* Design rows of a CSV file (batch input): columns named by parameter
+ * (units in headers converted), u_NAME uncertainty columns, preset and
+ * medium columns. */
+#define WHISKER_MAX_PARAMS 64
+typedef struct {
+	long param_col[WHISKER_MAX_PARAMS]; /* column of parameter id, -1    */
+	long u_col[WHISKER_MAX_PARAMS];     /* column of u_NAME, -1          */
+	long preset_col, medium_col;
+	size_t known;           /* parameter, preset and medium columns found */
+	int has_u;
+	whisker_design base;    /* a row's design without a preset cell       */
+	const double *u_base;   /* uncertainties without a u_ cell (NULL: 0)  */
+	/* the design of a row whose preset cell says preset (the caller's
+	 * options applied on top); remembered for the next rows */
+	whisker_status (*preset_base)(void *ctx, const char *preset,
+	                              whisker_design *d, whisker_error *err);
+	void *ctx;
+	whisker_design row_base;
+	char row_preset[64];
+} whisker_design_map;
+/* Map the columns of csv's header (the callbacks and base stay). */
+whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
+                                         whisker_error *err);
+/* The design (and, when u != NULL, the uncertainties by parameter id) of
+ * the current row.  Bad cells: WHISKER_EDATA with file, line, column. */
+whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
+                                      whisker_design *d, double *u,
+                                      whisker_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (MODEL.md sections 2, 4, 6, 7)                          */
@@ -398,12 +465,17 @@ typedef struct {
 } whisker_prediction;
 
 /* Lumped K, B, J (MODEL.md eq 1, 5 and section 4).  Needs k1 (or E1 and n)
- * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing. */
+ * and b1 (or mu1 and n); else WHISKER_EUSAGE naming what is missing.  A
+ * parameter out of its domain (whisker_design_check) or a result out of
+ * the double range is WHISKER_EUSAGE with a parameter message
+ * (whisker_fail_param) naming the input. */
 whisker_status whisker_lumped(const whisker_design *dsg, double *K, double *B,
                               double *J, whisker_error *err);
 /* J from geometry (section 4), ignoring dsg->J. */
 double whisker_inertia_geometry(const whisker_design *dsg);
-/* Full prediction with warnings. */
+/* Full prediction with warnings; refuses like whisker_lumped, and when
+ * any output defined for the design is not finite.  k1 and b1 are
+ * reported as used (a given k1 exactly as given). */
 whisker_status whisker_predict(const whisker_design *dsg,
                                whisker_prediction *p, whisker_error *err);
 /* The same with warning codes only (p->warn.text left unset): for batches,
@@ -583,6 +655,10 @@ void whisker_materials_free(whisker_material *m);
 /* Default location of the shipped library: $WHISKER_MATERIALS if set, else
  * the compiled-in data directory (WHISKER_DATADIR "/materials.csv"). */
 const char *whisker_materials_default_path(void);
+/* The library a program should read: $WHISKER_MATERIALS, the installed
+ * file, or data/materials.csv beside a program run from the build tree
+ * (buf holds that path). */
+const char *whisker_materials_locate(char *buf, size_t size);
 
 typedef enum {
 	WHISKER_RANK_OK = 0,      /* ranked                                   */
@@ -626,7 +702,10 @@ whisker_status whisker_materials_rank(const whisker_design *base,
  * default 1e-5.  p (may be NULL) receives the central prediction;
  * u_out[j] is NAN where output j is undefined at x or at a perturbed
  * point.  unused (may be NULL, param_count entries) is set to 1 for an
- * input with u > 0 that changed no output (e.g. k1 while modulus rules). */
+ * input with u > 0 that changed no output (e.g. k1 while modulus rules).
+ * WHISKER_EUSAGE with a parameter message on "u-NAME" when u is negative,
+ * when the step reaches beyond a non-zero value (u > |x|/step_rel: too
+ * large for a first-order result) or when a variance overflows. */
 whisker_status whisker_gum(const whisker_design *dsg, const double *u,
                            double step_rel, whisker_prediction *p,
                            double *u_out, unsigned char *unused,
@@ -712,6 +791,8 @@ typedef struct {
 	size_t n_used;       /* samples fitted (clipped ones excluded)        */
 	size_t n_clipped;    /* samples excluded as clipped                    */
 	double t0, t1;       /* window start and end, s                        */
+	double t_release;    /* detected release: first sample after the last
+	                      * contact, s (<= t0; NAN with opts.t_from)      */
 	int uniform;         /* timestamps uniform (fast recurrence used)      */
 	double fs;           /* mean sampling rate, Hz                          */
 	/* fitted parameters and standard errors */
@@ -976,13 +1057,482 @@ whisker_status whisker_log_open(whisker_log_stream **s, const char *path,
  * end.  Skipped rows are not returned. */
 whisker_status whisker_log_next(whisker_log_stream *s, int *got,
                                 double *values, whisker_error *err);
-/* The current row's text of spec j ("" when absent). */
+/* The current row's text of spec j ("" when absent), valid until the
+ * next whisker_log_next. */
 const char *whisker_log_text(const whisker_log_stream *s, size_t j);
 /* File line of the current row. */
 long whisker_log_line(const whisker_log_stream *s);
 /* Header facts (n counts the rows returned so far; no arrays). */
 const whisker_log *whisker_log_info(const whisker_log_stream *s);
 void whisker_log_close(whisker_log_stream *s);
+
+/* ------------------------------------------------------------------ */
+/* Parameter ids and domains; the membrane formulas of eq 5            */
+/* ------------------------------------------------------------------ */
+
+/* Vocabulary ids, in the order of the table: whisker_param_get(id),
+ * whisker_param_set(dsg, id, ...) and dsg->src[id] take them. */
+enum {
+	WHISKER_P_LENGTH = 0,
+	WHISKER_P_FOLLICLE_LENGTH,
+	WHISKER_P_MEMBRANE_DIAMETER,
+	WHISKER_P_MEMBRANE_THICKNESS,
+	WHISKER_P_WHISKER_DIAMETER,
+	WHISKER_P_TIP_DIAMETER,
+	WHISKER_P_WETTED_LENGTH,
+	WHISKER_P_WHISKER_DENSITY,
+	WHISKER_P_WHISKER_MODULUS,
+	WHISKER_P_FLUID_DENSITY,
+	WHISKER_P_KINEMATIC_VISCOSITY,
+	WHISKER_P_ADDED_MASS,
+	WHISKER_P_DRAG_COEFFICIENT,
+	WHISKER_P_STROUHAL,
+	WHISKER_P_MODULUS,
+	WHISKER_P_VISCOSITY,
+	WHISKER_P_BOUNDARY_CONSTANT,
+	WHISKER_P_K1,
+	WHISKER_P_B1,
+	WHISKER_P_SENSOR_STIFFNESS,
+	WHISKER_P_SENSOR_DAMPING,
+	WHISKER_P_CALIBRATION,
+	WHISKER_P_MAX_ANGLE,
+	WHISKER_P_RESOLUTION,
+	WHISKER_P_SATURATION_VOLTAGE,
+	WHISKER_P_INERTIA,
+	WHISKER_P_INERTIA_EXTRA,
+	WHISKER_P_SHAFT_COEFFICIENT,
+	WHISKER_P_SPEED,
+	WHISKER_P_SPEED_MIN,
+	WHISKER_P_SPEED_MAX,
+	WHISKER_P_FREQUENCY,
+	WHISKER_P_FORCE_AMPLITUDE,
+	WHISKER_P_SETTLING_FRACTION,
+	WHISKER_NPARAM
+};
+
+/* value in the domain of parameter id?  WHISKER_OK, or WHISKER_EUSAGE with
+ * a parameter message (whisker_fail_param: err->column = the name), e.g.
+ * "must be positive, got -1".  NAN passes for an optional parameter
+ * (meaning "not given"); infinities never pass.  The limits between
+ * parameters (at_most) are checked by whisker_design_check. */
+whisker_status whisker_param_check(size_t id, double value, whisker_error *err);
+/* Every parameter of dsg in its domain, then the limits between them:
+ * wetted-length <= length, speed-min <= speed-max (1e-9 relative slack).
+ * whisker_lumped and whisker_predict call it, so a design out of its
+ * domain is refused by the library itself. */
+whisker_status whisker_design_check(const whisker_design *dsg,
+                                    whisker_error *err);
+
+/* Second moment of area of a circular section of diameter d, pi d^4/64:
+ * the membrane's I of eq 5 and the shaft's I_w of eq 7. */
+double whisker_disc_moment(double d);
+/* eq 5: k1 = n E1 I/h (material E1), or b1 = n mu1 I/h (material mu1). */
+double whisker_eq5(double n, double material, double D, double h);
+/* eq 5 solved for the material: E1 = k1 h/(n I) (or mu1 = b1 h/(n I)). */
+double whisker_eq5_material(double value, double n, double D, double h);
+/* eq 5 solved for the thickness: h = n E1 I/k1 (model section 0 item 9). */
+double whisker_eq5_thickness(double value, double n, double material,
+                             double D);
+/* (eq 5 solved for n is whisker_implied_n.) */
+
+/* ------------------------------------------------------------------ */
+/* Temporary files: removed when a fatal signal ends the program       */
+/* ------------------------------------------------------------------ */
+
+/* The library keeps a small table (8 entries) of the temporary files in
+ * use: the -o writers' and any a program registers (a plot being drawn).
+ * Each call below blocks SIGHUP, SIGINT, SIGPIPE and SIGTERM in the calling
+ * thread while it runs, so that no signal falls between creating a file
+ * and registering it.  Relative names stay relative: do not chdir while a
+ * temporary file is registered. */
+
+/* mkstemp(tmpl) and register the file; the descriptor, or -1 and errno
+ * (EMFILE: the table is full). */
+int whisker_temp_create(char *tmpl);
+/* Register a file made otherwise; 0, or -1 and errno. */
+int whisker_temp_register(const char *path);
+/* rename(tmp, path) and forget tmp; on failure tmp is unlinked: 0, or -1
+ * and the errno of rename. */
+int whisker_temp_commit(const char *tmp, const char *path);
+/* unlink(tmp) and forget it. */
+void whisker_temp_discard(const char *tmp);
+/* Forget path without touching the file. */
+void whisker_temp_forget(const char *path);
+/* Unlink every registered file this process made.  Async-signal-safe
+ * (atomic loads, getpid, unlink): for a fatal-signal handler, which then
+ * re-raises the signal. */
+void whisker_temp_cleanup(void);
+
+/* ------------------------------------------------------------------ */
+/* Calibration (whisker-calib): bench, tow tank, inverse, datasheet     */
+/* ------------------------------------------------------------------ */
+
+/*
+ * Flex-sensor and tow-tank calibration (model section 2 eq 2, sections 5.6,
+ * 6 and 9 "whisker-calib"): the bench fit v = v0 + C l theta gives C; the
+ * tow fit v = v0 + a U|U| gives a; the inverse turns a voltage into theta
+ * and U with an inverse-prediction uncertainty; a Butterworth low-pass for
+ * streams; the datasheet figures (ANSI/ISA-S37.1 terms: sensitivity,
+ * threshold, resolution, range, span, linearity and hysteresis in % of
+ * full-scale output).  Standard uncertainties u (GUM); k95 is the Student
+ * t factor of a 95 % interval at the fit's degrees of freedom.
+ * As for the other fits, err->line is a 1-based sample index.
+ */
+
+/* Two-sided Student t factor: P(|T_dof| <= k) = p (dof > 0; dof = inf:
+ * the normal quantile).  p in (0, 1).  NAN for bad arguments. */
+double whisker_t_quantile(double p, double dof);
+
+/* DC sensitivity dv/dU = 2 a |U| of v = v0 + a U|U| (sections 5.4, 6); the
+ * one home (whisker_target_value and the calibration report use it). */
+double whisker_sensitivity(double a, double U);
+/* Section 6: U_min = sqrt(dv/|a|) (dv the resolution, NAN: none) and
+ * U_max = min(sqrt(theta_max stiff/load), sqrt((v_sat - v0)/a)), where
+ * theta = load U^2/stiff (the model: load = moment per U^2, stiff = K;
+ * a calibration: load = |a|, stiff = |C l|; NAN: no angle limit) and v_sat
+ * the saturation voltage (NAN: none).  The one home of the speed limits
+ * (whisker_predict calls it with v0 = 0).  NAN where nothing limits. */
+void whisker_speed_limits(double a, double v0, double load, double stiff,
+                          double theta_max, double v_sat, double dv,
+                          double *umin, double *umax);
+
+/* --- bench: angle against voltage, v = v0 + C l theta ---------------- */
+
+typedef struct {
+	double ell;          /* follicle length l, m (> 0, required)           */
+	size_t min_points;   /* fewest rows accepted (default 5)               */
+	double min_t;        /* |slope|/u_slope below this: no solution (3)    */
+} whisker_bench_opts;
+void whisker_bench_defaults(whisker_bench_opts *o);
+
+typedef struct {
+	size_t n, n_load, n_unload, nsweeps;
+	double slope, u_slope;   /* dv/dtheta, V/rad                         */
+	double C, u_C;           /* slope/l, V/m                              */
+	double v0, u_v0, cov_C_v0; /* offset, V; covariance of C and v0       */
+	double s, r2;            /* residual SD (V), coefficient of determination */
+	double dof, k95;         /* n - 2 and its 95 % t factor              */
+	double fso;              /* full-scale output |slope| (angle span), V */
+	double lin_pct;          /* max |residual| of the line, % FSO         */
+	double hyst_pct;         /* max unload - load at one angle, % FSO (NAN) */
+	double rep_pct;          /* spread of the sweeps' lines, % FSO (NAN)  */
+	double C_sweep_sd;       /* SD of the sweeps' own C, V/m (NAN)        */
+	double angle_min, angle_max;
+	whisker_warnings warn;   /* W10: R^2, hysteresis, linearity           */
+} whisker_bench_fit;
+
+/* theta (rad), v (V); phase (WHISKER_PHASE_*, NULL: from the angle
+ * sequence, loading while |theta| grows); sweep ids (NULL: a new sweep
+ * where loading follows unloading).  WHISKER_EDATA: too few rows, a
+ * non-finite value, a constant angle; WHISKER_EUSAGE: no follicle length;
+ * WHISKER_ENOSOLUTION: the voltage does not follow the angle. */
+whisker_status whisker_fit_bench(const double *theta, const double *v,
+                                 const int *phase, const long *sweep,
+                                 size_t n, const whisker_bench_opts *o,
+                                 whisker_bench_fit *r, whisker_error *err);
+
+/* A phase cell of a bench or scale log ("load", "loading", "unload",
+ * "unloading", any case) as WHISKER_PHASE_LOAD/UNLOAD; a whisker_log_col
+ * parse function (WHISKER_EDATA for anything else). */
+whisker_status whisker_phase_cell(const char *cell, double *value,
+                                  whisker_error *err);
+
+/* Ids 0..k-1 for text labels (sweep or run names), in order of first
+ * appearance, equal labels equal ids; returns k ((size_t)-1: no memory). */
+size_t whisker_calib_text_ids(const char *const *text, size_t n, long *ids);
+
+/* --- tow: steady runs, v = v0 + a U|U| --------------------------------- */
+
+typedef struct {
+	double group_abs;    /* runs within max(group_abs, group_rel |U|) are  */
+	double group_rel;    /* one set point (1e-3 m/s, 0.01)                 */
+	int weighted;        /* weight by the repeatability model (1): the
+	                        scatter of repeated speeds fitted by
+	                        s^2(U) = s0^2 + k^2 U^4 when the trend k is
+	                        significant (t >= 2), weights 1/s^2(U); else
+	                        equal weights (constant scatter)           */
+	double min_spread;   /* SD of U|U| below min_spread max|U|U|: speeds
+	                        too close to separate a and v0 (1e-3)          */
+	double min_t;        /* |a|/u_a below this: no solution (3)            */
+} whisker_tow_opts;
+void whisker_tow_defaults(whisker_tow_opts *o);
+
+typedef struct {
+	size_t n_rows, n_runs, n_speeds, n_repeated; /* repeated: speeds with >= 2 runs */
+	int weighted;            /* 1: repeatability weights were used         */
+	double a, u_a;           /* V s^2/m^2                                  */
+	double v0, u_v0, cov_a_v0;
+	double s, r2, chi2;      /* residual SD (V, of a run), R^2, weighted SSR */
+	double dof, k95;         /* runs - 2 and its 95 % t factor             */
+	/* effective degrees of freedom and 95 % factors of a and v0: dof and
+	 * k95 unweighted; weighted, the covariance comes from each speed's own
+	 * scatter (sandwich) with Welch-Satterthwaite degrees of freedom */
+	double dof_a, k95_a, dof_v0, k95_v0;
+	double U_lo, U_hi;       /* speeds covered, m/s                        */
+	double repeat_sd;        /* pooled within-speed SD of v, V (NAN)       */
+	double repeat_s0, repeat_k; /* repeatability model s^2 = s0^2 + k^2 U^4 (V, V s2/m2) */
+	double max_resid;        /* largest |residual| of a run, V             */
+	double lof_p;            /* lack-of-fit F test against the repeats' pure
+	                          * error: p value (NAN without repeats); W10
+	                          * below 1e-3                                 */
+	whisker_warnings warn;   /* W10: R^2 < 0.99, lack of fit             */
+} whisker_tow_fit;
+
+/* U (m/s), v (V), run ids (NULL: each row is one run; rows sharing an id
+ * are averaged into one run).  resid (n, may be NULL): each row's residual
+ * v - v0 - a U|U|.  WHISKER_ENOSOLUTION with the reason: a single speed,
+ * speeds too close (ill-conditioned), no degrees of freedom left, a not
+ * significant. */
+whisker_status whisker_fit_tow(const double *U, const double *v,
+                               const long *run, size_t n,
+                               const whisker_tow_opts *o, whisker_tow_fit *r,
+                               double *resid, whisker_error *err);
+
+/* The effective drag coefficient of eq 2 from a fitted a: the design
+ * (with its calibration C, follicle length, geometry, K) predicts a for
+ * cd = 1 (whisker_predict: projected area and centre of pressure of the
+ * geometry), so cd_eff = a/a_pred(cd = 1) = 4 K a/(C l L rho A) for a
+ * uniform shaft; ratio = cd_eff/cd of the design (the eq 2 prediction);
+ * u_cd_eff from u_a and u_C (u_C NAN or 0: C exact). */
+typedef struct {
+	double cd_eff, u_cd_eff, ratio, a_pred; /* a_pred: eq 2 with the design's cd */
+	double K, A, z_cp;       /* the design's stiffness, area, centre of pressure */
+} whisker_cd_eff;
+whisker_status whisker_tow_cd_eff(const whisker_design *dsg, double a,
+                                  double u_a, double C, double u_C,
+                                  whisker_cd_eff *r, whisker_error *err);
+
+/* --- raw tow record t, U, v -> steady runs ------------------------------ */
+
+/* The rule: sample i is steady when the least-squares slope of U over the
+ * samples within +-window/2 of t_i is at most accel_max; a run is a
+ * maximal stretch of steady samples lasting at least min_duration; its
+ * first and last trim fraction are dropped (settling of the sensor and the
+ * wake) and the rest averaged. */
+typedef struct {
+	double window;       /* s (0.5)                      */
+	double accel_max;    /* m/s^2 (0.02)                 */
+	double min_duration; /* s (2)                        */
+	double trim;         /* fraction at each end (0.2)   */
+} whisker_split_opts;
+void whisker_split_defaults(whisker_split_opts *o);
+
+typedef struct {
+	size_t i0, i1;           /* averaged samples [i0, i1)           */
+	double t0, t1;           /* their first and last time, s        */
+	double U, v, sd_U, sd_v; /* means and sample SDs                */
+} whisker_tow_run;
+
+/* t strictly increasing.  *runs is malloc'ed (free()); *nruns may be 0
+ * only with WHISKER_ENOSOLUTION ("no steady run").  noise (may be NULL):
+ * pooled within-run SD of v, the reading noise of one sample. */
+whisker_status whisker_tow_split(const double *t, const double *U,
+                                 const double *v, size_t n,
+                                 const whisker_split_opts *o,
+                                 whisker_tow_run **runs, size_t *nruns,
+                                 double *noise, whisker_error *err);
+
+/* A raw record fitted: split into steady runs (whisker_tow_split), then
+ * whisker_fit_tow on the runs.  *runs (malloc'ed, may be NULL) keeps the
+ * runs and resid (nruns values, malloc'ed, may be NULL) their residuals;
+ * noise: the pooled within-run SD.  An error about a run has err->line 0. */
+whisker_status whisker_fit_tow_raw(const double *t, const double *U,
+                                   const double *v, size_t n,
+                                   const whisker_split_opts *so,
+                                   const whisker_tow_opts *to,
+                                   whisker_tow_fit *r, whisker_tow_run **runs,
+                                   size_t *nruns, double **resid,
+                                   double *noise, whisker_error *err);
+
+/* --- inverse: voltage -> theta, U, u_U ----------------------------------- */
+
+typedef struct {
+	double a, v0, var_a, var_v0, cov_a_v0; /* the tow fit                 */
+	double Cl;           /* C l, V/rad (NAN: theta not computed)           */
+	double noise;        /* reading noise SD of one value, V (0: none)     */
+	double m;            /* readings averaged into one value (1)           */
+	double U_min;        /* threshold speed, m/s (NAN: no flag)            */
+} whisker_inverse;
+
+/* theta = (v - v0)/(C l); U = sign(x) sqrt(|x|), x = (v - v0)/a (both
+ * flow directions); u_U: the inverse-prediction uncertainty (chemCal
+ * style: u_x^2 = (noise^2/m + var_v0 + x^2 var_a + 2 x cov)/a^2) mapped
+ * through the square root as half the width of g(x +- u_x), which is the
+ * first-order u_x/(2|U|) when |U| >> u_U and stays finite at U = 0.
+ * Returns 1 when |U| < U_min (below threshold), else 0. */
+int whisker_calib_invert(const whisker_inverse *c, double v, double *theta,
+                         double *U, double *u_U);
+
+/* --- Butterworth low-pass ---------------------------------------------- */
+
+/* Order 1..WHISKER_LP_MAXORDER, designed by the bilinear transform with a
+ * pre-warped cut-off (|H| = 1/sqrt 2 at fc exactly), second-order sections
+ * in double precision (transposed direct form II), unit DC gain. */
+#define WHISKER_LP_MAXORDER 16
+typedef struct {
+	int order, nsec;
+	double fc, fs;
+	double b[WHISKER_LP_MAXORDER / 2 + 1][3], a[WHISKER_LP_MAXORDER / 2 + 1][3];
+	double z[WHISKER_LP_MAXORDER / 2 + 1][2];
+	int primed;
+} whisker_lowpass;
+
+/* WHISKER_EUSAGE: order out of range, fs not positive, fc not in
+ * (0, fs/2). */
+whisker_status whisker_lowpass_design(whisker_lowpass *lp, int order,
+                                      double fc, double fs, whisker_error *err);
+/* Rate of a uniformly sampled record, (n - 1)/(t[n-1] - t[0]) Hz; a step
+ * that differs from 1/fs by more than tol (relative; 0.01 when <= 0) is
+ * WHISKER_EDATA naming its sample (err->line).  n >= 2. */
+whisker_status whisker_sample_rate(const double *t, size_t n, double tol,
+                                   double *fs, whisker_error *err);
+/* Causal filtering of a stream, one sample at a time; the first sample
+ * sets the state to steady state at that value (no start-up step). */
+double whisker_lowpass_step(whisker_lowpass *lp, double x);
+void whisker_lowpass_reset(whisker_lowpass *lp);
+/* A causal low-pass on a timed stream: the rate is fs when given (> 0),
+ * else that of the first step, and every later step must then match it
+ * within 1 % (WHISKER_EDATA otherwise); the first sample passes unchanged
+ * (the filter starts in steady state there). */
+typedef struct {
+	whisker_lowpass lp;
+	int order, fixed;
+	double fc, fs, tp, xp;
+	size_t n;
+} whisker_lowpass_stream;
+whisker_status whisker_lowpass_stream_init(whisker_lowpass_stream *s, int order,
+                                           double fc, double fs,
+                                           whisker_error *err);
+whisker_status whisker_lowpass_feed(whisker_lowpass_stream *s, double t,
+                                    double x, double *y, whisker_error *err);
+/* Zero-phase (forward-backward) filtering of a whole record: |H|^2, no
+ * lag; the ends are padded by odd reflection and start in steady state.
+ * x and y may be the same array.  WHISKER_ENOMEM. */
+whisker_status whisker_lowpass_filtfilt(const whisker_lowpass *lp,
+                                        const double *x, double *y, size_t n,
+                                        whisker_error *err);
+/* A whole timed record low-passed with zero phase: the rate fs, or (fs
+ * NAN or <= 0) whisker_sample_rate of t (t NULL: WHISKER_EDATA), then
+ * whisker_lowpass_design and whisker_lowpass_filtfilt. */
+whisker_status whisker_lowpass_record(int order, double fc, double fs,
+                                      const double *t, const double *x,
+                                      double *y, size_t n, whisker_error *err);
+/* Magnitude and phase (rad) of one causal pass at frequency f, Hz. */
+void whisker_lowpass_response(const whisker_lowpass *lp, double f,
+                              double *mag, double *phase);
+
+/* --- the calibration record ---------------------------------------------- */
+
+/* Every fitted value with its u_ column and the settings it came from
+ * (NAN: not fitted), written and read through one column table. */
+typedef struct {
+	/* bench */
+	double C, u_C, v0_bench, u_v0_bench, follicle_length;
+	double r2_bench, s_bench, linearity, hysteresis, repeatability;
+	double angle_min, angle_max, n_bench, sweeps;
+	/* tow */
+	double a, u_a, v0, u_v0, cov_a_v0, r2_tow, s_tow, dof_tow, dof_a, dof_v0;
+	double runs, speeds, speed_lo, speed_hi, weighted, repeat_sd, noise;
+	double cd_eff, u_cd_eff, cd_ratio, a_pred;
+	/* settings */
+	double window, accel_max, min_duration, trim;
+	whisker_warnings warn;   /* of the fits (column "warnings")        */
+} whisker_calibration;
+
+void whisker_calibration_init(whisker_calibration *c); /* all NAN, no warnings */
+void whisker_calibration_from_bench(whisker_calibration *c,
+                                    const whisker_bench_fit *b, double ell);
+void whisker_calibration_from_tow(whisker_calibration *c,
+                                  const whisker_tow_fit *t);
+
+/* The bench part of src (C, follicle_length, ...) into dst. */
+void whisker_calibration_copy_bench(whisker_calibration *dst,
+                                    const whisker_calibration *src);
+/* The steady-run rule and the reading noise of a raw record. */
+void whisker_calibration_from_split(whisker_calibration *c,
+                                    const whisker_split_opts *o, double noise);
+/* cd_eff, its uncertainty, ratio and a_pred. */
+void whisker_calibration_from_cd(whisker_calibration *c, const whisker_cd_eff *cd);
+
+/* The record's columns (numbers, then "warnings"); the bench table is its
+ * bench part and "warnings" (what whisker-calib bench writes). */
+const whisker_column *whisker_calib_columns(size_t *n);
+const whisker_column *whisker_calib_bench_columns(size_t *n);
+/* A numeric column of the record by name (case-insensitive); -1: none. */
+long whisker_calib_column_lookup(const char *name);
+
+/* Read the first row of a calibration file (CSV/TSV with a header, or one
+ * JSON object per line as the writers make; NULL or "-": standard input).
+ * Known columns are converted from their header units; others ignored;
+ * empty or null cells are NAN.  WHISKER_EDATA when neither a nor C is
+ * present. */
+whisker_status whisker_calibration_read(const char *path,
+                                        whisker_calibration *c,
+                                        whisker_error *err);
+/* The inverse of a calibration: needs a, v0 (and C, follicle_length for
+ * theta); noise: SD of one reading (NAN: the record's noise, else 0). */
+whisker_status whisker_calibration_inverse(const whisker_calibration *c,
+                                           double noise, double U_min,
+                                           whisker_inverse *inv,
+                                           whisker_error *err);
+
+/* --- datasheet figures ------------------------------------------------- */
+
+typedef struct {
+	double dv;           /* resolution, V (NAN: from noise)                */
+	double noise;        /* noise SD of a still-water record, V (NAN)      */
+	double k_noise;      /* dv = k_noise noise when dv is not given (2)    */
+	double theta_max;    /* max-angle, rad (NAN: no angle limit)           */
+	double v_sat;        /* saturation voltage, V (NAN: none)              */
+} whisker_report_opts;
+void whisker_report_defaults(whisker_report_opts *o);
+
+enum { WHISKER_UMAX_NONE = 0, WHISKER_UMAX_ANGLE = 1, WHISKER_UMAX_VOLTAGE = 2 };
+
+typedef struct {
+	double dv;               /* resolution used, V                        */
+	double noise;            /* reading noise used for u_U, V             */
+	double umin, u_umin;     /* threshold speed sqrt(dv/|a|), m/s; u from u_a */
+	double umax;             /* saturation speed, m/s (NAN: no limit)     */
+	int umax_by;             /* WHISKER_UMAX_*                            */
+	double range, span;      /* umax/umin, umax - umin                    */
+	double range_check;      /* sqrt(C l theta_max/dv) (5.6) when theta_max sets umax */
+	whisker_inverse inv;     /* the inverse behind u_U                    */
+	double u_a;
+} whisker_report;
+
+/* The figures at one speed U. */
+typedef struct {
+	double speed;            /* m/s                                      */
+	double S, u_S;           /* sensitivity dv/dU = 2 a |U|, V s/m        */
+	double dU;               /* resolution dv/(2 |a| |U|), m/s            */
+	double u_U;              /* inverse-prediction uncertainty of U, m/s  */
+	double theta, v;         /* deflection and voltage at U               */
+} whisker_report_speed;
+
+/* WHISKER_EUSAGE: no tow coefficient a, no resolution and no noise.  The
+ * reading noise for u_U: o->noise, else the record's noise, else
+ * dv/k_noise. */
+whisker_status whisker_calib_report(const whisker_calibration *c,
+                                    const whisker_report_opts *o,
+                                    whisker_report *r, whisker_error *err);
+void whisker_calib_report_at(const whisker_report *r, double U,
+                             whisker_report_speed *out);
+const whisker_column *whisker_report_columns(size_t *n);
+const whisker_column *whisker_report_speed_columns(size_t *n);
+
+/* One sample of a calibrated stream (whisker-calib apply). */
+typedef struct {
+	double t, v, v_filtered, theta, U, u_U;
+	int below;               /* |U| < U_min                               */
+	int has_flag;            /* a threshold is known                      */
+	int has_filter;          /* v_filtered holds the low-pass output      */
+} whisker_apply_row;
+const whisker_column *whisker_apply_columns(size_t *n);
+
+/* Noise of a still-water record: mean and SD about it (n >= 2). */
+whisker_status whisker_noise_sd(const double *v, size_t n, double *mean,
+                                double *sd, whisker_error *err);
 
 /* ------------------------------------------------------------------ */
 /* Simulation (whisker-sim): the forced oscillator of eq 1, CVODE      */

@@ -1,6 +1,7 @@
 /* common.c - the behaviour every whisker program shares (SPEC.md
  * "Conventions"), written once. */
 #include "common.h"
+#include "cleanup.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -14,6 +15,7 @@ void cli_init(cli *c, const char *prog)
 	c->prog = prog;
 	c->format = WHISKER_FMT_CSV;
 	c->medium = -1;
+	cli_cleanup_init();
 }
 
 int cli_given(const cli *c, const char *name)
@@ -75,7 +77,8 @@ int cli_fail(cli *c, whisker_status st, const whisker_error *err)
 	}
 	if (err) {
 		whisker_error_format(err, buf, sizeof buf);
-		fprintf(stderr, "%s: %s\n", c->prog, buf);
+		/* a message about a parameter given as an option: --NAME: ... */
+		fprintf(stderr, "%s: %s%s\n", c->prog, err->param && !err->file[0] ? "--" : "", buf);
 	} else {
 		fprintf(stderr, "%s: %s\n", c->prog, whisker_strerror(st));
 	}
@@ -107,7 +110,7 @@ whisker_status cli_open_output(cli *c, size_t n, const char *const *names,
 	}
 	if (c->hide_header)
 		whisker_writer_hide_header(c->w);
-	return whisker_writer_header(c->w, n, names);
+	return whisker_writer_header(c->w, n, names, err);
 }
 
 int cli_finish(cli *c, whisker_status st, const whisker_error *err)

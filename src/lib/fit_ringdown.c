@@ -4,17 +4,21 @@
  * theta(t) = e^(-sigma tau) (a cos wd tau + b sin wd tau) + c + d tau,
  * tau = t - t0; A = hypot(a, b), phi = atan2(-b, a).
  *
- * Steps: free decay after the largest excursion (clipped flat tops
- * excluded), omega_d from the spectrum peak, omega_d and sigma refined by
+ * Steps: a first start past the last held, ramped or energy-gaining lobe
+ * (clipped flat tops excluded), omega_d from the spectrum peak, omega_d
+ * and sigma refined by
  * complex demodulation (phase slope, log-envelope regression), linear
  * parameters by least squares, then NLopt LD_LBFGS on the full model with
  * analytic gradients in coordinates whitened by the Gauss-Newton matrix
- * (Gauss-Newton outer rounds, NLopt inner minimisation).  Standard errors
+ * (Gauss-Newton outer rounds, NLopt inner minimisation); the window is
+ * then extended back to the release (rd_extend) and a record without an
+ * identifiable ring-down refused (rd_identifiable).  Standard errors
  * from s^2 (J^T J)^-1 at the optimum.  On uniform samples the model is
  * evaluated by a complex-rotation recurrence, re-anchored every
  * RD_ANCHOR samples; non-uniform time uses exp/cos/sin per sample. */
 #include "whisker.h"
 #include "fit_linalg.h"
+#include "warnings_internal.h"
 
 #include <math.h>
 #include <nlopt.h>
@@ -343,8 +347,8 @@ static whisker_status rd_refine(rd_prob *P, double *p, const whisker_rd_opts *o,
 	P->nobs = count_obs(P);
 	if (P->nobs <= (size_t)n + 2)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "free decay has %zu samples, too few to fit %d parameters",
-		                    P->nobs, n);
+		                    "free decay has %zu sample%s, too few to fit %d parameters",
+		                    P->nobs, P->nobs == 1 ? "" : "s", n);
 	/* Hinit: a Gauss-Newton matrix from a subsample, scaled, good enough
 	 * to whiten the first round (saves a pass over the full data) */
 	double F;
@@ -758,25 +762,69 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 	return st;
 }
 
-whisker_status whisker_fit_ringdown(const double *t, const double *y,
-                                    size_t n, const whisker_rd_opts *o_in,
-                                    whisker_rd_fit *r, whisker_error *err)
-{
-	whisker_rd_opts od;
-	const whisker_rd_opts *o = o_in;
-	unsigned char *clip = NULL;
-	whisker_status st = WHISKER_OK;
-	size_t nclip = 0;
-	int chi = 0, clo = 0;
+/* ------------------------------------------------------------------ */
+/* The phases of whisker_fit_ringdown                                   */
+/* ------------------------------------------------------------------ */
 
-	if (!o) {
-		whisker_rd_defaults(&od);
-		o = &od;
-	}
-	memset(r, 0, sizeof *r);
-	if (n < 16)
+#define RD_MIN_SAMPLES 16     /* samples a window or a free decay needs    */
+#define RD_CLIP_RUN 3         /* samples at an extreme that make it a clip  */
+#define RD_CLIP_EPS 1e-12     /* "at the extreme", relative to the range   */
+#define RD_TAIL_FRAC 0.75     /* the baseline is the median of the last    */
+                              /* quarter of the window                      */
+#define RD_NOISE_FLOOR 1e-9   /* noise floor relative to the range         */
+#define RD_GRID_MAX 8192      /* samples of the initial-estimate grids      */
+#define RD_GRID_NZ 16         /* zeta grid: RD_GRID_NZ points from ...      */
+#define RD_GRID_Z0 0.003      /* ... RD_GRID_Z0 to RD_GRID_Z0 * RD_GRID_ZR,  */
+#define RD_GRID_ZR 300.0      /* log-spaced, capped at RD_GRID_ZMAX         */
+#define RD_GRID_ZMAX 0.95
+#define RD_GRID_NW 6          /* wd grid: +-RD_GRID_NW steps of ...         */
+#define RD_GRID_DW 0.05       /* ... 5 % around the demodulated wd         */
+#define RD_NYQUIST 0.8     /* fd within 80 % of the Nyquist frequency: noise */
+#define RD_CENSOR_RMS 3       /* model within 3 rms of a clip level: dropped */
+#define RD_WD_SE 3            /* wd resolved: wd > 3 standard errors        */
+#define RD_WD_SIGMA 0.2       /* and wd >= 0.2 sigma (not overdamped)       */
+#define RD_EXP_NOISE 5        /* log-envelope samples above 5 noise sd      */
+#define RD_EXP_DECAYS 3       /* default sigma: 3 e-folds over the window   */
+#define RD_EXP_NS 8           /* sigma grid: 2^(k/2), |k| <= RD_EXP_NS      */
+#define RD_PEAK_NOISE 3       /* a peak counts above 3 x residual rms       */
+#define RD_SCHANGE 0.2        /* sigma change along the record (W10) ...    */
+#define RD_SCHANGE_SE 3       /* ... beyond 20 % and 3 standard errors      */
+#define RD_R2_MIN 0.99        /* W10: R^2 below this                        */
+#define RD_PEAKS_MIN 5        /* W10: fewer ring-down peaks than this       */
+#define RD_FS_FD 20           /* W10: sampling below 20 fd                  */
+#define RD_SETTLE 0.02        /* default settling fraction for ts_eps       */
+
+/* One fit's state, passed from phase to phase. */
+typedef struct {
+	const double *t, *y;
+	size_t n;
+	const whisker_rd_opts *o;
+	whisker_rd_fit *r;
+	size_t w0, w1;             /* window [w0, w1) of the input           */
+	double ymax, ymin, range;  /* extremes of the window                 */
+	unsigned char *clip;       /* excluded samples (NULL: none)          */
+	int chi, clo;              /* the top or the bottom is clipped       */
+	size_t s0;                 /* first start, inside the free decay      */
+	size_t *lpk, nlpk;         /* peaks of the big lobes                   */
+	double noise_w;            /* noise sd over the window's second half  */
+	size_t irel;               /* detected release (first free sample)    */
+	double base, noise;        /* tail median; noise standard deviation  */
+	double w;                  /* spectral estimate of wd, rad/s         */
+	rd_prob P;
+	double p[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], F;
+	int oscillating;
+	int sigma_drifts;          /* sigma changes along the record (W10)   */
+	double cov[FIT_MAXP * FIT_MAXP];
+} rd_fit;
+
+/* Finite samples, strictly increasing time. */
+static whisker_status rd_check_input(const double *t, const double *y, size_t n,
+                                     whisker_error *err)
+{
+	if (n < RD_MIN_SAMPLES)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "ring-down has %zu samples; at least 16 are needed", n);
+		                    "ring-down has %zu sample%s; at least 16 are needed",
+		                    n, n == 1 ? "" : "s");
 	for (size_t i = 0; i < n; i++) {
 		if (!isfinite(t[i]) || !isfinite(y[i]))
 			return whisker_fail(err, WHISKER_EDATA, NULL, (long)(i + 1), NULL,
@@ -789,313 +837,1032 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 			                    "time is not strictly increasing (t = %s after %s)", a, b);
 		}
 	}
-	/* window from the options */
-	size_t w0 = 0, w1 = n;
+	return WHISKER_OK;
+}
+
+/* Window from the options, and its extremes. */
+static whisker_status rd_window(rd_fit *C, whisker_error *err)
+{
+	const whisker_rd_opts *o = C->o;
+	const double *t = C->t, *y = C->y;
+	size_t n = C->n;
+
+	C->w0 = 0;
+	C->w1 = n;
 	if (isfinite(o->t_from))
-		w0 = lower_index(t, n, o->t_from);
+		C->w0 = lower_index(t, n, o->t_from);
 	if (isfinite(o->t_to))
-		w1 = lower_index(t, n, o->t_to + 1e-12 * fabs(o->t_to));
-	if (w1 < w0 + 16)
+		C->w1 = lower_index(t, n, o->t_to + 1e-12 * fabs(o->t_to));
+	if (C->w1 < C->w0 + RD_MIN_SAMPLES)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "the window from %g s to %g s holds fewer than 16 samples",
 		                    isfinite(o->t_from) ? o->t_from : t[0],
 		                    isfinite(o->t_to) ? o->t_to : t[n - 1]);
-
-	/* clipped flat tops: >= 3 samples exactly at the record's max or min */
-	double ymax = y[w0], ymin = y[w0];
-	for (size_t i = w0; i < w1; i++) {
-		if (y[i] > ymax)
-			ymax = y[i];
-		if (y[i] < ymin)
-			ymin = y[i];
+	C->ymax = C->ymin = y[C->w0];
+	for (size_t i = C->w0; i < C->w1; i++) {
+		if (y[i] > C->ymax)
+			C->ymax = y[i];
+		if (y[i] < C->ymin)
+			C->ymin = y[i];
 	}
-	double range = ymax - ymin;
-	if (!(range > 0))
+	C->range = C->ymax - C->ymin;
+	if (!(C->range > 0))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "the signal is constant: no ring-down");
-	if (o->detect_clip) {
-		double eps = 1e-12 * range;
-		size_t nhi = 0, nlo = 0;
-		for (size_t i = w0; i < w1; i++) {
-			nhi += y[i] >= ymax - eps;
-			nlo += y[i] <= ymin + eps;
+	return WHISKER_OK;
+}
+
+/* Clipped flat tops: >= RD_CLIP_RUN samples exactly at the window's max
+ * or min are excluded. */
+static whisker_status rd_clipping(rd_fit *C, whisker_error *err)
+{
+	const double *y = C->y;
+	if (!C->o->detect_clip)
+		return WHISKER_OK;
+	double eps = RD_CLIP_EPS * C->range;
+	size_t nhi = 0, nlo = 0;
+	for (size_t i = C->w0; i < C->w1; i++) {
+		nhi += y[i] >= C->ymax - eps;
+		nlo += y[i] <= C->ymin + eps;
+	}
+	C->chi = nhi >= RD_CLIP_RUN;
+	C->clo = nlo >= RD_CLIP_RUN;
+	if (!C->chi && !C->clo)
+		return WHISKER_OK;
+	C->clip = calloc(C->n, 1);
+	if (!C->clip)
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	for (size_t i = C->w0; i < C->w1; i++)
+		if ((C->chi && y[i] >= C->ymax - eps) || (C->clo && y[i] <= C->ymin + eps))
+			C->clip[i] = 1;
+	return WHISKER_OK;
+}
+
+/* Lobes of y - base: the sign switches when y leaves the band of
+ * +-RD_LOBE_HYST noise sd on the other side.  A lobe counts when it peaks
+ * beyond RD_LOBE_SIG noise sd; its dwell is the time between its first and
+ * last sample above half its peak (a third of a period for a free
+ * oscillation, longer for a hold or a ramp), its level the mean of those
+ * samples. */
+typedef struct {
+	size_t i0, i1;   /* samples [i0, i1)                          */
+	double peak, level, dwell;
+	size_t ipeak;    /* the peak                                    */
+	size_t last_hi;  /* last sample above RD_LOBE_START x level    */
+} rd_lobe;
+
+#define RD_LOBE_HYST 3    /* sign band, noise sd                           */
+#define RD_LOBE_SIG 6     /* a lobe counts beyond 6 noise sd               */
+#define RD_LOBE_BIG 0.25  /* candidates peak at >= 1/4 of the largest lobe */
+#define RD_LOBE_LONG 1.3  /* held: dwell > 1.3 x the median of the big    */
+                          /* lobes and of the (up to 8) later lobes       */
+#define RD_LOBE_LATER 8   /* ... of up to 8 later lobes                    */
+#define RD_LOBE_GROW 1.25 /* a lobe 1.25 x its predecessor: a contact     */
+#define RD_LOBE_NORMAL 1.15 /* a normal (free) lobe after a contact          */
+#define RD_MISFIT 2        /* retry later when rms > 2 x the noise ...     */
+#define RD_RETRY 4         /* ... up to 4 times, with >= 4 big lobes left, */
+#define RD_RETRY_LOBES 4
+#define RD_RETRY_GAIN 0.7  /* keeping a later fit whose rms is < 0.7 x     */
+#define RD_FALLBACK_BOX 256 /* no lobe: box of 1/256 of the window         */
+#define RD_LOBE_SLOPE_SE 3 /* drift line: slope beyond 3 standard errors   */
+#define RD_LOBE_QUIET 4   /* drift line: tail residual below 2 noise sd    */
+#define RD_LOBE_START 0.7 /* the fit starts after the lobe's last sample   */
+                          /* above 0.7 x its level (past the release)      */
+
+static int cmp_double(const void *a, const void *b);
+
+static void lobe_stats(const double *y, const double *t, double b0, double b1,
+                       const unsigned char *clip, rd_lobe *L)
+{
+	double half = 0.5 * L->peak, sum = 0;
+	size_t first = L->i1, last = L->i0, cnt = 0;
+	for (size_t i = L->i0; i < L->i1; i++) {
+		double e = fabs(y[i] - (b0 + b1 * t[i]));
+		if (e >= half) {
+			if (first == L->i1)
+				first = i;
+			last = i;
+			sum += e;
+			cnt++;
 		}
-		chi = nhi >= 3;
-		clo = nlo >= 3;
-		if (chi || clo) {
-			clip = calloc(n, 1);
-			if (!clip)
-				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-			for (size_t i = w0; i < w1; i++)
-				if ((chi && y[i] >= ymax - eps) || (clo && y[i] <= ymin + eps)) {
-					clip[i] = 1;
-					nclip++;
+	}
+	L->level = cnt ? sum / (double)cnt : L->peak;
+	L->dwell = first < L->i1 ? t[last] - t[first] : 0;
+	L->last_hi = L->i0;
+	for (size_t i = L->i0; i < L->i1; i++)
+		if (fabs(y[i] - (b0 + b1 * t[i])) >= RD_LOBE_START * L->level && !(clip && clip[i] == 1))
+			L->last_hi = i;
+}
+
+/* A sample inside the last free decay, to start the first fit from: past
+ * the level of the last held (long) lobe, or of the first big lobe when
+ * none is held; (size_t)-1 when no lobe stands above the noise or out of
+ * memory (*nomem). */
+static size_t rd_lobe_start(rd_fit *C, int *nomem)
+{
+	const double *y = C->y, *t = C->t;
+	double h = RD_LOBE_HYST * C->noise;
+	size_t cap = 64, nl = 0, w0 = C->w0, w1 = C->w1, res = (size_t)-1;
+	rd_lobe *L = malloc(cap * sizeof *L);
+	int state = 0;
+	double b0, b1;
+
+	*nomem = 0;
+	if (!L) {
+		*nomem = 1;
+		return res;
+	}
+	/* the baseline (offset and drift): a straight line through the tail */
+	{
+		size_t i0 = w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC);
+		double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, tm = t[i0];
+		for (size_t i = i0; i < w1; i++) {
+			if (C->clip && C->clip[i])
+				continue;
+			double x = t[i] - tm;
+			sw++; st += x; sy += y[i]; stt += x * x; sty += x * y[i];
+		}
+		double den = sw * stt - st * st;
+		b1 = sw >= 3 && den > 0 ? (sw * sty - st * sy) / den : 0;
+		b0 = sw > 0 ? (sy - b1 * st) / sw - b1 * tm : C->base;
+		/* the line only where it explains a quiet tail (a drift, halving
+		 * the variance or with a significant slope; not a ring-down still
+		 * going on): else the tail median */
+		double ss_line = 0, ss_med = 0;
+		for (size_t i = i0; i < w1; i++) {
+			if (C->clip && C->clip[i])
+				continue;
+			double e1 = y[i] - (b0 + b1 * t[i]), e0 = y[i] - C->base;
+			ss_line += e1 * e1;
+			ss_med += e0 * e0;
+		}
+		double sxx = sw > 0 ? stt - st * st / sw : 0;
+		double se_b1 = sw > 3 && sxx > 0 ? sqrt(ss_line / (sw - 2) / sxx) : INFINITY;
+		if (!(sw > 3 && (ss_line < 0.5 * ss_med || fabs(b1) > RD_LOBE_SLOPE_SE * se_b1) &&
+		      ss_line / sw < RD_LOBE_QUIET * C->noise * C->noise)) {
+			b0 = C->base;
+			b1 = 0;
+		}
+	}
+#define LOBE_E(i) (y[i] - (b0 + b1 * t[i]))
+	for (size_t i = w0; i < w1; i++) {
+		double e = LOBE_E(i);
+		int sgn = e > h ? 1 : e < -h ? -1 : 0;
+		if (sgn && sgn != state) {
+			if (nl == cap) {
+				rd_lobe *L2 = realloc(L, 2 * cap * sizeof *L);
+				if (!L2) {
+					free(L);
+					*nomem = 1;
+					return res;
 				}
-		}
-	}
-
-	rd_prob P;
-	memset(&P, 0, sizeof P);
-	P.t = t; P.y = y; P.clip = clip; P.q = 1; P.drift = o->drift != 0;
-
-	/* free decay: from the largest excursion from the baseline (the tail
-	 * median), unless --from was given */
-	double base = median_of(y, clip, w0 + (w1 - w0) * 3 / 4, w1);
-	if (!isfinite(base))
-		base = median_of(y, NULL, w0, w1);
-	size_t ia = w0, ia_max;
-	if (!isfinite(o->t_from)) {
-		double big = -1;
-		for (size_t i = w0; i < w1; i++) {
-			double e = fabs(y[i] - base);
-			if (e > big) {
-				big = e;
-				ia = i;
+				L = L2;
+				cap *= 2;
 			}
+			if (nl)
+				L[nl - 1].i1 = i;
+			L[nl].i0 = i;
+			L[nl].i1 = w1;
+			L[nl].peak = 0;
+			nl++;
+			state = sgn;
+		}
+		if (nl && fabs(e) > L[nl - 1].peak) {
+			L[nl - 1].peak = fabs(e);
+			L[nl - 1].ipeak = i;
 		}
 	}
-	ia_max = ia;
-	/* the largest excursion was selected for its noise: start after it */
-	if (!isfinite(o->t_from) && ia + 1 < w1)
-		ia++;
-	P.i0 = ia; P.i1 = w1; P.t0 = t[ia];
-	if (P.i1 < P.i0 + 16) {
-		free(clip);
-		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "the free decay after the largest excursion (t = %g s) holds fewer than 16 samples",
-		                    t[ia]);
+	/* keep the lobes above the noise */
+	size_t ns = 0;
+	double big = 0;
+	for (size_t k = 0; k < nl; k++)
+		if (L[k].peak >= RD_LOBE_SIG * C->noise) {
+			L[ns] = L[k];
+			lobe_stats(y, t, b0, b1, C->clip, &L[ns]);
+			big = fmax(big, L[ns].peak);
+			ns++;
+		}
+	/* the big lobes' peaks, for a later start (rd_retry_later) */
+	C->lpk = malloc((ns ? ns : 1) * sizeof *C->lpk);
+	if (!C->lpk) {
+		free(L);
+		*nomem = 1;
+		return res;
 	}
-	/* uniform time grid? */
-	size_t m = P.i1 - P.i0;
-	P.dt = (t[P.i1 - 1] - t[P.i0]) / (double)(m - 1);
-	P.uniform = 1;
-	for (size_t i = P.i0; i < P.i1; i++)
-		if (fabs(t[i] - (t[P.i0] + (double)(i - P.i0) * P.dt)) > 1e-6 * P.dt) {
-			P.uniform = 0;
+	C->nlpk = 0;
+	for (size_t k = 0; k < ns; k++)
+		if (L[k].peak >= RD_LOBE_BIG * big)
+			C->lpk[C->nlpk++] = L[k].ipeak;
+	/* the typical dwell of the big lobes (mostly free ones) */
+	double ref = 0;
+	{
+		size_t nb = 0;
+		double *d = malloc((ns ? ns : 1) * sizeof *d);
+		if (!d) {
+			free(L);
+			*nomem = 1;
+			return res;
+		}
+		for (size_t k = 0; k < ns; k++)
+			if (L[k].peak >= RD_LOBE_BIG * big)
+				d[nb++] = L[k].dwell;
+		if (nb) {
+			qsort(d, nb, sizeof *d, cmp_double);
+			ref = nb % 2 ? d[nb / 2] : 0.5 * (d[nb / 2 - 1] + d[nb / 2]);
+		}
+		free(d);
+	}
+	size_t pick = (size_t)-1;
+	for (size_t k = ns; k-- > 0 && pick == (size_t)-1;) {
+		if (L[k].peak < RD_LOBE_BIG * big || k + 1 >= ns || !(L[k].dwell > RD_LOBE_LONG * ref))
+			continue;
+		double d[RD_LOBE_LATER];
+		size_t nd = 0;
+		for (size_t j = k + 1; j < ns && nd < RD_LOBE_LATER; j++)
+			d[nd++] = L[j].dwell;
+		qsort(d, nd, sizeof *d, cmp_double);
+		double med = nd % 2 ? d[nd / 2] : 0.5 * (d[nd / 2 - 1] + d[nd / 2]);
+		if (L[k].dwell > RD_LOBE_LONG * med)
+			pick = k;
+	}
+	/* or a big lobe that outgrows the free (not long) lobe before it: a
+	 * free decay cannot gain energy, so a contact came in between */
+	for (size_t k = ns; k-- > 1;) {
+		if (pick != (size_t)-1 && k <= pick)
+			break;
+		if (L[k].peak >= RD_LOBE_BIG * big && L[k - 1].dwell <= RD_LOBE_LONG * ref &&
+		    L[k].peak > RD_LOBE_GROW * L[k - 1].peak &&
+		    L[k].peak - L[k - 1].peak > RD_LOBE_SIG * C->noise) {
+			pick = k;
 			break;
 		}
-	r->uniform = P.uniform;
-	r->fs = 1 / P.dt;
+	}
+	if (pick != (size_t)-1) {
+		/* a contact can span several lobes: past the last long one, to
+		 * the peak of the first normal lobe after it */
+		size_t j = pick;
+		while (j + 1 < ns && L[j + 1].dwell > RD_LOBE_NORMAL * ref)
+			j++;
+		if (j + 1 < ns && L[j + 1].peak >= RD_LOBE_BIG * big)
+			res = L[j + 1].ipeak + 1;
+		else
+			res = L[j].last_hi + 1;
+	} else {
+		/* nothing held: after the peak of the first big lobe */
+		for (size_t k = 0; k < ns && pick == (size_t)-1; k++)
+			if (L[k].peak >= RD_LOBE_BIG * big)
+				pick = k;
+		if (pick != (size_t)-1)
+			res = L[pick].ipeak + 1;
+	}
+#undef LOBE_E
+	free(L);
+	return res;
+}
 
-	double noise = noise_of(y, P.i0 + m / 2, P.i1);
-	if (!(noise > 0))
-		noise = 1e-9 * range;
+/* The free decay starts at sample i0: origin, grid step, uniform grid? */
+static void rd_set_start(rd_fit *C, size_t i0)
+{
+	rd_prob *P = &C->P;
+	const double *t = C->t;
+	size_t m = P->i1 - i0;
+
+	P->i0 = i0;
+	P->t0 = t[i0];
+	P->dt = (t[P->i1 - 1] - t[P->i0]) / (double)(m - 1);
+	P->uniform = 1;
+	for (size_t i = P->i0; i < P->i1; i++)
+		if (fabs(t[i] - (t[P->i0] + (double)(i - P->i0) * P->dt)) > 1e-6 * P->dt) {
+			P->uniform = 0;
+			break;
+		}
+	C->r->uniform = P->uniform;
+	C->r->fs = 1 / P->dt;
+}
+
+/* Free decay, first start: after the last held lobe (rd_lobe_start;
+ * extended back to the release later, rd_extend), or from --from. */
+static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
+{
+	const whisker_rd_opts *o = C->o;
+	const double *t = C->t, *y = C->y;
+	size_t w0 = C->w0, w1 = C->w1;
+	rd_prob *P = &C->P;
+
+	memset(P, 0, sizeof *P);
+	P->t = t; P->y = y; P->clip = C->clip; P->q = 1; P->drift = o->drift != 0;
+	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC), w1);
+	if (!isfinite(C->base))
+		C->base = median_of(y, NULL, w0, w1);
+	size_t ia = w0;
+	if (!isfinite(o->t_from)) {
+		int nomem;
+		C->noise = noise_of(y, w0 + (w1 - w0) / 2, w1);
+		if (!(C->noise > 0))
+			C->noise = RD_NOISE_FLOOR * C->range;
+		C->noise_w = C->noise;
+		ia = rd_lobe_start(C, &nomem);
+		if (nomem)
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		if (ia == (size_t)-1) {
+			/* no lobe above the noise: after the largest excursion in
+			 * the box (1/RD_FALLBACK_BOX of the window) of the largest
+			 * mean excursion (a single noisy sample does not decide) */
+			size_t b = (w1 - w0) / RD_FALLBACK_BOX, ib = w0;
+			double big = -1, sum = 0;
+			if (b < 1)
+				b = 1;
+			for (size_t i = w0; i < w1; i++) {
+				sum += y[i] - C->base;
+				if (i >= w0 + b)
+					sum -= y[i - b] - C->base;
+				if (i + 1 >= w0 + b && fabs(sum) > big) {
+					big = fabs(sum);
+					ib = i + 1 - b;
+				}
+			}
+			/* after the largest sample of that box */
+			double e = -1;
+			ia = ib;
+			for (size_t i = ib; i < ib + b && i < w1; i++)
+				if (fabs(y[i] - C->base) > e) {
+					e = fabs(y[i] - C->base);
+					ia = i + 1;
+				}
+			if (ia >= w1)
+				ia = w1 - 1;
+		}
+		while (ia + 1 < w1 && C->clip && C->clip[ia])
+			ia++;
+		if (ia >= w1)
+			ia = w1 - 1;
+	}
+	C->s0 = ia;
+	P->i1 = w1;
+	return WHISKER_OK;
+}
+
+static whisker_status rd_fit_model(rd_fit *C, whisker_error *err);
+
+/* The fit with the free decay from s0 (extended back to the release):
+ * sampling grid, noise, spectral estimate of wd, the model. */
+static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
+{
+	const double *t = C->t, *y = C->y;
+	rd_prob *P = &C->P;
+	whisker_status st;
+
+	C->s0 = C->irel = s0;
+	if (P->i1 < s0 + RD_MIN_SAMPLES)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the free decay after t = %g s holds fewer than 16 samples",
+		                    t[s0]);
+	rd_set_start(C, s0);
+	size_t m = P->i1 - P->i0;
+
+	C->noise = noise_of(y, P->i0 + m / 2, P->i1);
+	if (!(C->noise > 0))
+		C->noise = RD_NOISE_FLOOR * C->range;
 
 	/* omega_d from the spectrum */
-	double w = spectrum_peak(&P, base, &st);
-	if (st) {
-		free(clip);
+	C->w = spectrum_peak(P, C->base, &st);
+	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
-	}
-	/* a clipped first peak: start after the clipped run around it */
-	if (clip && clip[ia_max] && w > 0 && !isfinite(o->t_from)) {
-		double half = M_PI / w;
-		size_t last = ia_max;
-		for (size_t i = ia_max; i < w1 && t[i] - t[ia_max] <= half; i++)
-			if (clip[i])
-				last = i;
-		P.i0 = last + 1;
-		P.t0 = t[P.i0];
-		if (P.i1 < P.i0 + 16) {
-			free(clip);
-			return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-			                    "too few samples after the clipped peak");
-		}
-		m = P.i1 - P.i0;
-	}
+	return rd_fit_model(C, err);
+}
 
-	double p[FIT_MAXP] = { 0 }, H[FIT_MAXP * FIT_MAXP], F = 0;
-	int oscillating = w > 0;
-	double sg = NAN;
+/* A fit whose residual rms stays well above the noise spans something
+ * the free-decay model cannot explain: a contact that did not show in the
+ * lobes (a brief push, a release while moving).  Start later (at the
+ * middle big lobe after s0) and extend back again; keep the later fit
+ * when it explains the data markedly better. */
+static whisker_status rd_retry_later(rd_fit *C, whisker_error *err)
+{
+	double rms = sqrt(2 * C->F / (double)C->P.nobs);
 
-	if (oscillating) {
-		/* refine w and sigma by demodulation (two passes) */
-		double us = 0, dw = 0, s1 = NAN;
-		for (int it = 0; it < 2; it++) {
-			rd_demod D;
-			if (demodulate(&P, w, base, 0, noise, &D) < 0) {
-				free(clip);
+	for (int a = 0; a < RD_RETRY && rms > RD_MISFIT * C->noise_w; a++) {
+		size_t k = 0;
+		while (k < C->nlpk && C->lpk[k] <= C->s0)
+			k++;
+		if (C->nlpk - k < RD_RETRY_LOBES)
+			break;
+		size_t s1 = C->lpk[k + (C->nlpk - k) / 2] + 1;
+		rd_fit D = *C;
+		whisker_rd_fit rsave = *C->r;
+		whisker_error e2;
+		if (C->clip) {
+			D.clip = malloc(C->n);
+			if (!D.clip)
 				return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-			}
-			int nb = demod_slopes(&D, 0, D.n, &s1, &us, &dw);
-			demod_free(&D);
-			if (nb < 3)
-				break;
-			w += dw;
-			sg = s1;
+			for (size_t i = 0; i < C->n; i++)
+				D.clip[i] = C->clip[i] == 1;
+			D.P.clip = D.clip;
 		}
-		P.expo = 0;
-		P.np = P.drift ? 6 : 5;
-		/* sigma unknown (heavy damping, short record): best of a grid */
-		rd_prob S = P;
-		S.q = m > 8192 ? m / 8192 : 1;
-		if (!(sg > 0) || !isfinite(sg)) {
-			double best = HUGE_VAL, bw = w, bs = 0;
-			for (int iz = 0; iz < 16; iz++) {
-				double z = 0.003 * pow(300.0, iz / 15.0);
-				if (z >= 0.95)
-					z = 0.95;
-				for (int iw = -6; iw <= 6; iw++) {
-					double ww = w * (1 + 0.05 * iw);
-					double q[FIT_MAXP] = { 0 };
-					q[PS] = z * ww / sqrt(1 - z * z);
-					q[PW] = ww;
-					double f = rd_linear(&S, q);
-					if (f < best) {
-						best = f;
-						bw = ww;
-						bs = q[PS];
-					}
-				}
-			}
-			w = bw;
-			sg = bs;
-		}
-		p[PS] = sg;
-		p[PW] = w;
-		if (rd_linear(&S, p) == HUGE_VAL) {
-			oscillating = 0;
-		} else {
-			whisker_error e2;
-			whisker_error_clear(&e2);
-			st = fit_stage(&P, p, o, H, &F, r, &e2);
-			if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
-				if (err)
-					*err = e2;
-				free(clip);
-				return st;
-			}
-			if (st == WHISKER_OK && clip) {
-				/* censoring: samples whose model value lies within 3 rms of
-				 * the clip level were kept only because noise pulled them
-				 * below it; drop them too and refit */
-				double rms = sqrt(2 * F / (double)P.nobs), tmp[FIT_MAXP];
-				size_t added = 0;
-				memcpy(tmp, p, sizeof tmp);
-				for (size_t i = P.i0; i < P.i1; i++) {
-					if (clip[i])
-						continue;
-					double tau = t[i] - P.t0;
-					double mv = exp(-p[PS] * tau) * (p[PA] * cos(p[PW] * tau) + p[PB] * sin(p[PW] * tau)) +
-					            p[PC] + (P.drift ? p[PD] * tau : 0);
-					if ((chi && mv >= ymax - 3 * rms) || (clo && mv <= ymin + 3 * rms)) {
-						clip[i] = 2;
-						added++;
-					}
-				}
-				if (added)
-					st = fit_stage(&P, p, o, H, &F, r, &e2);
-			}
-			if (st == WHISKER_OK) {
-				if (p[PW] < 0) {
-					p[PW] = -p[PW];
-					p[PB] = -p[PB];
-				}
-				/* oscillation resolved? sigma > 0, wd determined, and at
-				 * least a half cycle inside the fitted window */
-				double inv[FIT_MAXP * FIT_MAXP];
-				double uw = fit_spd_inverse(H, P.np, inv) ? INFINITY :
-				            sqrt(inv[PW * P.np + PW] * 2 * F / (double)(P.nobs - (size_t)P.np));
-				double span = t[P.i1 - 1] - P.t0;
-				if (!(p[PS] > 0) || !(p[PW] > 3 * uw) || p[PW] * span < M_PI ||
-				    p[PW] < 0.2 * p[PS])
-					st = WHISKER_ENOSOLUTION;
-			}
-			if (st != WHISKER_OK) {
-				if (!o->allow_exponential) {
-					free(clip);
-					return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-					                    "the record does not oscillate (overdamped, or no free decay)%s%s",
-					                    e2.msg[0] ? ": " : "", e2.msg);
-				}
-				oscillating = 0;
-			}
-		}
-	} else if (!o->allow_exponential) {
-		free(clip);
-		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                    "the record does not oscillate: no spectral peak above DC");
-	}
-
-	if (!oscillating) {
-		/* exponential model: sigma from ln|y - base| against time */
-		P.expo = 1;
-		P.np = P.drift ? 4 : 3;
-		double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
-		for (size_t i = P.i0; i < P.i1; i++) {
-			double e = fabs(y[i] - base);
-			if ((clip && clip[i]) || e < 5 * noise)
-				continue;
-			double tau = t[i] - P.t0, l = log(e);
-			sx += tau; sy += l; sxx += tau * tau; sxy += tau * l; cnt++;
-		}
-		double den = cnt * sxx - sx * sx;
-		sg = (cnt >= 3 && den > 0) ? -(cnt * sxy - sx * sy) / den : NAN;
-		if (!(sg > 0))
-			sg = 3 / (t[P.i1 - 1] - P.t0);
-		double best = HUGE_VAL, bs = sg;
-		rd_prob S = P;
-		S.q = m > 8192 ? m / 8192 : 1;
-		for (int k = -8; k <= 8; k++) {
-			double q[FIT_MAXP] = { 0 };
-			q[ES] = sg * pow(2.0, k / 2.0);
-			double f = rd_linear(&S, q);
-			if (f < best) {
-				best = f;
-				bs = q[ES];
-			}
-		}
-		memset(p, 0, sizeof p);
-		p[ES] = bs;
-		rd_linear(&S, p);
-		st = fit_stage(&P, p, o, H, &F, r, err);
-		if (st) {
-			free(clip);
+		whisker_error_clear(&e2);
+		whisker_status st = rd_fit_from(&D, s1, &e2);
+		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+			free(D.clip);
+			if (err)
+				*err = e2;
 			return st;
 		}
-		if (!(p[ES] > 0)) {
-			free(clip);
-			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-			                    "the record neither oscillates nor decays (fitted rate %g 1/s)",
-			                    p[ES]);
+		double rms2 = st ? HUGE_VAL : sqrt(2 * D.F / (double)D.P.nobs);
+		if (!(rms2 < RD_RETRY_GAIN * rms)) {
+			free(D.clip);
+			*C->r = rsave;
+			break;
+		}
+		free(C->clip);
+		*C = D;
+		rms = rms2;
+	}
+	return WHISKER_OK;
+}
+
+/* A subsample of the free decay for the initial-estimate grids. */
+static rd_prob grid_problem(const rd_prob *P)
+{
+	rd_prob S = *P;
+	size_t m = P->i1 - P->i0;
+	S.q = m > RD_GRID_MAX ? m / RD_GRID_MAX : 1;
+	return S;
+}
+
+/* Oscillating model, initial estimate: wd and sigma by demodulation (two
+ * passes), else the best of a (zeta, wd) grid; linear parameters by least
+ * squares.  Returns -1 when the linear solve fails. */
+static int rd_estimate_osc(rd_fit *C, whisker_status *st)
+{
+	rd_prob *P = &C->P;
+	double w = C->w, sg = NAN;
+	double us = 0, dw = 0, s1 = NAN;
+
+	*st = WHISKER_OK;
+	for (int it = 0; it < 2; it++) {
+		rd_demod D;
+		if (demodulate(P, w, C->base, 0, C->noise, &D) < 0) {
+			*st = WHISKER_ENOMEM;
+			return -1;
+		}
+		int nb = demod_slopes(&D, 0, D.n, &s1, &us, &dw);
+		demod_free(&D);
+		if (nb < 3)
+			break;
+		w += dw;
+		sg = s1;
+	}
+	P->expo = 0;
+	P->np = P->drift ? 6 : 5;
+	rd_prob S = grid_problem(P);
+	/* sigma unknown (heavy damping, short record): best of a grid */
+	if (!(sg > 0) || !isfinite(sg)) {
+		double best = HUGE_VAL, bw = w, bs = 0;
+		for (int iz = 0; iz < RD_GRID_NZ; iz++) {
+			double z = RD_GRID_Z0 * pow(RD_GRID_ZR, iz / (RD_GRID_NZ - 1.0));
+			if (z >= RD_GRID_ZMAX)
+				z = RD_GRID_ZMAX;
+			for (int iw = -RD_GRID_NW; iw <= RD_GRID_NW; iw++) {
+				double ww = w * (1 + RD_GRID_DW * iw);
+				double q[FIT_MAXP] = { 0 };
+				q[PS] = z * ww / sqrt(1 - z * z);
+				q[PW] = ww;
+				double f = rd_linear(&S, q);
+				if (f < best) {
+					best = f;
+					bw = ww;
+					bs = q[PS];
+				}
+			}
+		}
+		w = bw;
+		sg = bs;
+	}
+	C->p[PS] = sg;
+	C->p[PW] = w;
+	return rd_linear(&S, C->p) == HUGE_VAL ? -1 : 0;
+}
+
+/* Censoring: samples whose model value lies within RD_CENSOR_RMS rms of
+ * the clip level were kept only because noise pulled them below it;
+ * drop them too.  Returns how many were dropped. */
+static size_t rd_censor(rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	const double *p = C->p, *t = C->t;
+	double rms = sqrt(2 * C->F / (double)P->nobs);
+	size_t added = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		if (C->clip[i])
+			continue;
+		double tau = t[i] - P->t0;
+		double mv = exp(-p[PS] * tau) * (p[PA] * cos(p[PW] * tau) + p[PB] * sin(p[PW] * tau)) +
+		            p[PC] + (P->drift ? p[PD] * tau : 0);
+		if ((C->chi && mv >= C->ymax - RD_CENSOR_RMS * rms) ||
+		    (C->clo && mv <= C->ymin + RD_CENSOR_RMS * rms)) {
+			C->clip[i] = 2;
+			added++;
 		}
 	}
+	return added;
+}
 
-	/* covariance s^2 (J^T J)^-1 */
-	int np = P.np;
-	double cov[FIT_MAXP * FIT_MAXP];
-	size_t dof = P.nobs - (size_t)np;
-	double s2 = 2 * F / (double)dof;
-	if (fit_spd_inverse(H, np, cov)) {
-		free(clip);
+#define RD_SCAN_H 4        /* backward CUSUM of z^2 - 4: |z| > 2 counts   */
+#define RD_SCAN_ALARM 40   /* against the free decay; alarm beyond 40     */
+#define RD_SCAN_GROWTH 30  /* or where the model grows backward by e^30   */
+#define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
+#define RD_EXTEND_SE 3     /* an extension may move sigma, wd by 3 SE     */
+#define RD_SCAN_PASSES 5   /* scans and refits                            */
+
+/* The model's value and second derivative at tau. */
+static void rd_model_at(const rd_prob *P, const double *p, double tau,
+                        double *m, double *acc)
+{
+	if (P->expo) {
+		double e = p[EA] * exp(-p[ES] * tau);
+		*m = e + p[EC] + (P->drift ? p[ED] * tau : 0);
+		*acc = p[ES] * p[ES] * e;
+	} else {
+		double sg = p[PS], w = p[PW], e = exp(-sg * tau);
+		double c = cos(w * tau), sn = sin(w * tau);
+		double u = p[PA] * c + p[PB] * sn, v = p[PB] * c - p[PA] * sn;
+		*m = e * u + p[PC] + (P->drift ? p[PD] * tau : 0);
+		*acc = e * ((sg * sg - w * w) * u - 2 * sg * w * v);
+	}
+}
+
+/* The model's prediction variance at tau in units of the residual
+ * variance: j^T (J^T J)^-1 j, j the Jacobian row (the backward scan
+ * extrapolates, and the extrapolation's uncertainty grows). */
+static double rd_pred_var(const rd_prob *P, const double *p, const double *inv, double tau)
+{
+	double j[FIT_MAXP], q = 0;
+	int np = P->np;
+	if (P->expo) {
+		double u = exp(-p[ES] * tau);
+		j[EA] = u; j[ES] = -tau * p[EA] * u; j[EC] = 1;
+	} else {
+		double e = exp(-p[PS] * tau), u = e * cos(p[PW] * tau), v = e * sin(p[PW] * tau);
+		j[PA] = u; j[PB] = v; j[PS] = -tau * (p[PA] * u + p[PB] * v);
+		j[PW] = tau * (p[PB] * u - p[PA] * v); j[PC] = 1;
+	}
+	if (P->drift)
+		j[np - 1] = tau;
+	for (int a = 0; a < np; a++)
+		for (int b = 0; b < np; b++)
+			q += j[a] * inv[a * np + b] * j[b];
+	return q > 0 ? q : 0;
+}
+
+/* Where the contact ends and the free decay begins, near the first
+ * sample k the free-decay model explains: before k the shaft is held or
+ * ramped, locally a straight line (fitted over a quarter period before
+ * k).  The release *rel is the least-squares change point between line
+ * and model; where the two meet without a kink (a pin letting go at rest
+ * or moving) they stay within 2 rms of each other for a while, and the
+ * fit starts where they have parted for good.  Returns the start. */
+static size_t rd_release_refine(const rd_fit *C, size_t k, size_t *rel)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	double s = sqrt(2 * C->F / (double)P->nobs);
+	double quarter = P->expo ? 0.25 / p[ES] : 0.5 * M_PI / fabs(p[PW]);
+	double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, tk = t[k];
+	double m, acc;
+
+	for (size_t i = k; i-- > C->w0 && tk - t[i] <= quarter;) {
+		if (C->clip && C->clip[i])
+			continue;
+		double x = t[i] - tk;
+		sw++; st += x; sy += y[i]; stt += x * x; sty += x * y[i];
+	}
+	double den = sw * stt - st * st;
+	if (sw < 3 || !(den > 0))
+		return k;
+	double b1 = (sw * sty - st * sy) / den, b0 = (sy - b1 * st) / sw;
+	/* change point in [k, k + a quarter period]: line before, model from
+	 * it on (k is inside the contact: the scan stops where the residuals
+	 * already exceed the noise) */
+	size_t e = k;
+	while (e < C->s0 && t[e] - tk <= quarter)
+		e++;
+	double cl = 0, best = HUGE_VAL, cm = 0;
+	for (size_t i = k; i < e; i++) {
+		if (C->clip && C->clip[i])
+			continue;
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		cm += (y[i] - m) * (y[i] - m);
+	}
+	size_t kb = k;
+	for (size_t i = k; i <= e; i++) {
+		if (cl + cm < best) {
+			best = cl + cm;
+			kb = i;
+		}
+		if (i == e || (C->clip && C->clip[i]))
+			continue;
+		double l = y[i] - (b0 + b1 * (t[i] - tk));
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		cl += l * l;
+		cm -= (y[i] - m) * (y[i] - m);
+	}
+	*rel = kb;
+	/* the fit starts where line and model part by 2 rms for good */
+	size_t f = kb;
+	for (size_t i = k; i < e; i++) {
+		rd_model_at(P, p, t[i] - P->t0, &m, &acc);
+		if (fabs(b0 + b1 * (t[i] - tk) - m) <= sqrt(RD_SCAN_H) * s && i + 1 > f)
+			f = i + 1;
+	}
+	return f > C->s0 ? C->s0 : f;
+}
+
+/* The release: scanning back from the first start s0 with the fitted
+ * model, the last contact is where the residuals stop looking like noise
+ * (a one-sided CUSUM of z^2 - RD_SCAN_H, z = residual/rms), or a clipped
+ * run longer than half a period (a hold beyond the sensor's range) ends;
+ * then rd_release_refine.  Returns the start of the fit, *rel the
+ * release. */
+static size_t rd_release_scan(const rd_fit *C, size_t *rel)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	double s = sqrt(2 * C->F / (double)P->nobs);
+	double rate = P->expo ? p[ES] : p[PS];
+	double half = P->expo ? INFINITY : M_PI / fabs(p[PW]);
+	double cs = 0, inv[FIT_MAXP * FIT_MAXP];
+	size_t onset = C->s0, k = C->w0, run = (size_t)-1;
+	int found = 0, have_inv = !fit_spd_inverse(C->H, P->np, inv);
+
+	for (size_t i = C->s0; i-- > C->w0;) {
+		if (C->clip && C->clip[i] == 1) {
+			if (run == (size_t)-1)
+				run = i;
+			if (t[run] - t[i] > half) {
+				k = run + 1;
+				found = 1;
+				break;
+			}
+			continue;
+		}
+		run = (size_t)-1;
+		double tau = t[i] - P->t0, m, acc;
+		if (-rate * tau > RD_SCAN_GROWTH) {
+			k = cs > 0 ? onset + 1 : i + 1;
+			found = 1;
+			break;
+		}
+		rd_model_at(P, p, tau, &m, &acc);
+		double z = (y[i] - m) / s, inc;
+		if (have_inv)
+			z /= sqrt(1 + fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED));
+		inc = z * z - RD_SCAN_H;
+		if (!isfinite(inc))
+			inc = HUGE_VAL;
+		if (cs == 0 && inc > 0)
+			onset = i;
+		cs = fmax(0, cs + inc);
+		if (cs > RD_SCAN_ALARM) {
+			k = onset + 1;
+			found = 1;
+			break;
+		}
+	}
+	/* a clipped run right after the contact hides the release: the free
+	 * decay is seen from the run's end */
+	while (found && C->clip && k < C->s0 && C->clip[k] == 1)
+		k++;
+	*rel = k;
+	if (!found || k >= C->s0)
+		return k;
+	return rd_release_refine(C, k, rel);
+}
+
+/* Standard error of parameter j at the current fit (INFINITY if singular). */
+static double rd_se(const rd_fit *C, int j)
+{
+	const rd_prob *P = &C->P;
+	double inv[FIT_MAXP * FIT_MAXP];
+	if (fit_spd_inverse(C->H, P->np, inv) || P->nobs <= (size_t)P->np)
+		return INFINITY;
+	return sqrt(inv[j * P->np + j] * 2 * C->F / (double)(P->nobs - (size_t)P->np));
+}
+
+/* Extend the free decay back to the release and refit (a few passes:
+ * each refit sharpens the model the next scan compares with). */
+static whisker_status rd_extend(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	whisker_status st;
+
+	/* the first fit's sigma and wd with their standard errors: every
+	 * extension is held to them (a creeping run of small moves too) */
+	int js = P->expo ? ES : PS, jw = P->expo ? ES : PW;
+	double s1 = C->p[js], w1 = fabs(C->p[jw]), us = rd_se(C, js), uw = rd_se(C, jw);
+
+	for (int pass = 0; pass < RD_SCAN_PASSES; pass++) {
+		size_t rel, k = rd_release_scan(C, &rel);
+		if (k == P->i0 || P->i1 < k + RD_MIN_SAMPLES) {
+			C->irel = rel;
+			break;
+		}
+		/* the linear parameters at the new origin, then the full fit;
+		 * a refit that fails keeps the fit before it */
+		rd_prob P0 = *P;
+		double p0[FIT_MAXP], H0[FIT_MAXP * FIT_MAXP], F0 = C->F;
+		memcpy(p0, C->p, sizeof p0);
+		memcpy(H0, C->H, sizeof H0);
+		rd_set_start(C, k);
+		st = rd_linear(P, C->p) == HUGE_VAL ? WHISKER_ENOSOLUTION :
+		     fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		if (st == WHISKER_OK && C->clip && rd_censor(C))
+			st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL)
+			return st;
+		/* samples of the same free decay move the estimates by no more
+		 * than their uncertainty: a larger move means they are not */
+		if (st == WHISKER_OK && (fabs(C->p[js] - s1) > RD_EXTEND_SE * us ||
+		                         fabs(fabs(C->p[jw]) - w1) > RD_EXTEND_SE * uw))
+			st = WHISKER_ENOSOLUTION;
+		if (st) {
+			*P = P0;
+			rd_set_start(C, P0.i0);
+			memcpy(C->p, p0, sizeof p0);
+			memcpy(C->H, H0, sizeof H0);
+			C->F = F0;
+			if (err)
+				whisker_error_clear(err);
+			break;
+		}
+		C->irel = rel;
+	}
+	return WHISKER_OK;
+}
+
+/* Oscillation resolved?  sigma > 0, wd determined, at least a half cycle
+ * inside the fitted window, and not overdamped. */
+static int rd_resolved(const rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	const double *p = C->p;
+	double inv[FIT_MAXP * FIT_MAXP];
+	double uw = fit_spd_inverse(C->H, P->np, inv) ? INFINITY :
+	            sqrt(inv[PW * P->np + PW] * 2 * C->F / (double)(P->nobs - (size_t)P->np));
+	double span = C->t[P->i1 - 1] - P->t0;
+	return p[PS] > 0 && p[PW] > RD_WD_SE * uw && p[PW] * span >= M_PI &&
+	       p[PW] >= RD_WD_SIGMA * p[PS];
+}
+
+/* Oscillating model, refinement.  Sets C->oscillating; a failure that
+ * only says "not an oscillation" leaves the exponential model to try
+ * (or fails when it is not allowed). */
+static whisker_status rd_refine_osc(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	whisker_error e2;
+	whisker_status st;
+
+	whisker_error_clear(&e2);
+	st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, &e2);
+	if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+		if (err)
+			*err = e2;
+		return st;
+	}
+	if (st == WHISKER_OK && C->clip && rd_censor(C))
+		st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, &e2);
+	if (st == WHISKER_OK && !isfinite(C->o->t_from))
+		st = rd_extend(C, &e2);
+	if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL) {
+		if (err)
+			*err = e2;
+		return st;
+	}
+	if (st == WHISKER_OK) {
+		if (C->p[PW] < 0) {
+			C->p[PW] = -C->p[PW];
+			C->p[PB] = -C->p[PB];
+		}
+		if (!rd_resolved(C))
+			st = WHISKER_ENOSOLUTION;
+	}
+	if (st != WHISKER_OK) {
+		if (!C->o->allow_exponential)
+			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+			                    "the record does not oscillate (overdamped, or no free decay)%s%s",
+			                    e2.msg[0] ? ": " : "", e2.msg);
+		C->oscillating = 0;
+	}
+	return WHISKER_OK;
+}
+
+/* Exponential model: sigma from ln|y - base| against time, the best of
+ * a grid around it, then the full fit. */
+static whisker_status rd_fit_exponential(rd_fit *C, whisker_error *err)
+{
+	rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y;
+	whisker_status st;
+
+	P->expo = 1;
+	P->np = P->drift ? 4 : 3;
+	double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		double e = fabs(y[i] - C->base);
+		if ((C->clip && C->clip[i]) || e < RD_EXP_NOISE * C->noise)
+			continue;
+		double tau = t[i] - P->t0, l = log(e);
+		sx += tau; sy += l; sxx += tau * tau; sxy += tau * l; cnt++;
+	}
+	double den = cnt * sxx - sx * sx;
+	double sg = (cnt >= 3 && den > 0) ? -(cnt * sxy - sx * sy) / den : NAN;
+	if (!(sg > 0))
+		sg = RD_EXP_DECAYS / (t[P->i1 - 1] - P->t0);
+	double best = HUGE_VAL, bs = sg;
+	rd_prob S = grid_problem(P);
+	for (int k = -RD_EXP_NS; k <= RD_EXP_NS; k++) {
+		double q[FIT_MAXP] = { 0 };
+		q[ES] = sg * pow(2.0, k / 2.0);
+		double f = rd_linear(&S, q);
+		if (f < best) {
+			best = f;
+			bs = q[ES];
+		}
+	}
+	memset(C->p, 0, sizeof C->p);
+	C->p[ES] = bs;
+	rd_linear(&S, C->p);
+	st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+	if (st == WHISKER_OK && C->p[ES] > 0 && !isfinite(C->o->t_from))
+		st = rd_extend(C, err);
+	if (st)
+		return st;
+	if (!(C->p[ES] > 0))
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "the record neither oscillates nor decays (fitted rate %g 1/s)",
+		                    C->p[ES]);
+	return WHISKER_OK;
+}
+
+/* Covariance s^2 (J^T J)^-1 at the optimum. */
+static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
+{
+	int np = C->P.np;
+	size_t dof = C->P.nobs - (size_t)np;
+	double s2 = 2 * C->F / (double)dof;
+	if (fit_spd_inverse(C->H, np, C->cov))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "ring-down fit: singular covariance");
-	}
 	for (int j = 0; j < np * np; j++)
-		cov[j] *= s2;
-#define SE(j) sqrt(cov[(j) * np + (j)])
+		C->cov[j] *= s2;
+	return WHISKER_OK;
+}
 
-	r->model = oscillating ? WHISKER_RD_OSCILLATING : WHISKER_RD_EXPONENTIAL;
+/* What the window holds: samples, clipped ones, residual rms, R^2. */
+static void rd_window_stats(const rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	whisker_rd_fit *r = C->r;
+	const double *y = C->y;
+
+	r->model = C->oscillating ? WHISKER_RD_OSCILLATING : WHISKER_RD_EXPONENTIAL;
 	r->n_clipped = 0;
-	for (size_t i = P.i0; clip && i < P.i1; i++)
-		r->n_clipped += clip[i] != 0;
-	r->i0 = P.i0; r->i1 = P.i1; r->n_used = P.nobs;
-	r->t0 = P.t0; r->t1 = t[P.i1 - 1];
-	r->rms = sqrt(2 * F / (double)P.nobs);
-	{
-		/* one pass, shifted by the fitted offset for accuracy */
-		double y0 = oscillating ? p[PC] : p[EC], sum = 0, ss = 0;
-		for (size_t i = P.i0; i < P.i1; i++)
-			if (!(clip && clip[i])) {
-				double e = y[i] - y0;
-				sum += e;
-				ss += e * e;
-			}
-		ss -= sum * sum / (double)P.nobs;
-		r->r2 = ss > 0 ? 1 - 2 * F / ss : NAN;
+	for (size_t i = P->i0; C->clip && i < P->i1; i++)
+		r->n_clipped += C->clip[i] != 0;
+	r->i0 = P->i0; r->i1 = P->i1; r->n_used = P->nobs;
+	r->t0 = P->t0; r->t1 = C->t[P->i1 - 1];
+	r->t_release = isfinite(C->o->t_from) ? NAN : C->t[C->irel];
+	r->rms = sqrt(2 * C->F / (double)P->nobs);
+	/* one pass, shifted by the fitted offset for accuracy */
+	double y0 = C->oscillating ? C->p[PC] : C->p[EC], sum = 0, ss = 0;
+	for (size_t i = P->i0; i < P->i1; i++)
+		if (!(C->clip && C->clip[i])) {
+			double e = y[i] - y0;
+			sum += e;
+			ss += e * e;
+		}
+	ss -= sum * sum / (double)P->nobs;
+	r->r2 = ss > 0 ? 1 - 2 * C->F / ss : NAN;
+}
+
+/* Sigma drift along the record (nonlinear damping): demodulated envelope
+ * slopes of the first and second half of the cycles (W10). */
+static void rd_sigma_change(rd_fit *C)
+{
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p;
+	double s_a, u_a, s_b, u_b, dw;
+	rd_demod D;
+	int na = 0, nb = 0;
+
+	if (demodulate(&C->P, r->wd, p[PC], C->P.drift ? p[PD] : 0, r->rms, &D) > 0) {
+		na = demod_slopes(&D, 0, D.n / 2, &s_a, &u_a, &dw);
+		nb = demod_slopes(&D, D.n / 2, D.n, &s_b, &u_b, &dw);
 	}
-	r->J = o->J; r->u_J = isfinite(o->u_J) ? o->u_J : 0;
+	demod_free(&D);
+	if (na >= 3 && nb >= 3) {
+		r->sigma_change = (s_b - s_a) / r->sigma;
+		if (fabs(r->sigma_change) > RD_SCHANGE &&
+		    fabs(s_b - s_a) > RD_SCHANGE_SE * hypot(u_a, u_b))
+			C->sigma_drifts = 1;
+	}
+}
+
+/* Oscillating model: the fitted parameters and what follows from them
+ * (MODEL.md eq 8 check (d)), with first-order uncertainties. */
+static void rd_derived_osc(rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p, *cov = C->cov;
+	int np = C->P.np;
 	double Kst = o->K, uK = isfinite(o->u_K) ? o->u_K : 0;
+#define SE(j) sqrt(cov[(j) * np + (j)])
+	double a = p[PA], b = p[PB], A = hypot(a, b);
+	double c_ab = cov[PA * np + PB];
+	r->amp = A;
+	r->u_amp = sqrt((a * a * cov[PA * np + PA] + 2 * a * b * c_ab +
+	                 b * b * cov[PB * np + PB])) / A;
+	r->phase = atan2(-b, a);
+	r->u_phase = sqrt(b * b * cov[PA * np + PA] - 2 * a * b * c_ab +
+	                  a * a * cov[PB * np + PB]) / (A * A);
+	r->sigma = p[PS]; r->u_sigma = SE(PS);
+	r->wd = p[PW]; r->u_wd = SE(PW);
+	r->offset = p[PC]; r->u_offset = SE(PC);
+	r->drift = C->P.drift ? p[PD] : 0;
+	r->u_drift = C->P.drift ? SE(PD) : 0;
+#undef SE
+	double Cv[3] = { cov[PS * np + PS], cov[PS * np + PW], cov[PW * np + PW] };
+	memcpy(r->cov_sw, Cv, sizeof Cv);
+	double s = r->sigma, wd = r->wd, wn2 = s * s + wd * wd, wn = sqrt(wn2);
+	/* MODEL.md eq 8 check (d): wn^2 = wd^2 + sigma^2, zeta = sigma/wn */
+	r->fd = wd / (2 * M_PI); r->u_fd = r->u_wd / (2 * M_PI);
+	r->wn = wn; r->fn = wn / (2 * M_PI);
+	r->u_fn = sqrt(var2(s / wn, wd / wn, Cv)) / (2 * M_PI);
+	r->zeta = s / wn;
+	r->u_zeta = sqrt(var2(wd * wd / (wn2 * wn), -s * wd / (wn2 * wn), Cv));
+	r->Q = wn / (2 * s);
+	r->u_Q = r->u_zeta / (2 * r->zeta * r->zeta);
+	/* log decrement between same-sign peaks: 2 pi sigma/wd */
+	r->logdec = 2 * M_PI * s / wd;
+	r->u_logdec = sqrt(var2(2 * M_PI / wd, -2 * M_PI * s / (wd * wd), Cv));
+	if (isfinite(o->J)) {
+		double J = o->J, uJ = r->u_J;
+		r->B = 2 * J * s;
+		r->u_B = sqrt(4 * s * s * uJ * uJ + 4 * J * J * Cv[0]);
+		r->b1 = r->B - o->b2ell2;
+		r->u_b1 = r->u_B;
+		r->K_dyn = J * wn2;
+		r->u_K_dyn = sqrt(var2(2 * J * s, 2 * J * wd, Cv) + wn2 * wn2 * uJ * uJ);
+	}
+	if (isfinite(Kst)) {
+		double w4 = wn2 * wn2;
+		r->J_eff = Kst / wn2;
+		r->u_J_eff = sqrt(var2(-2 * Kst * s / w4, -2 * Kst * wd / w4, Cv) +
+		                  uK * uK / w4);
+		r->B_K = 2 * Kst * s / wn2;
+		r->u_B_K = sqrt(var2(2 * Kst * (wd * wd - s * s) / w4,
+		                     -4 * Kst * s * wd / w4, Cv) +
+		                4 * s * s / w4 * uK * uK);
+	}
+	/* cycles and peaks above the noise (RD_PEAK_NOISE x residual rms) */
+	double tsig = C->t[C->P.i1 - 1] - C->P.t0;
+	if (A > RD_PEAK_NOISE * r->rms)
+		tsig = fmin(tsig, log(A / (RD_PEAK_NOISE * r->rms)) / s);
+	else
+		tsig = 0;
+	r->cycles = tsig * r->fd;
+	r->peaks = (int)floor(2 * r->cycles) + (tsig > 0);
+	rd_sigma_change(C);
+}
+
+/* Exponential model: amplitude, rate, offset, drift. */
+static void rd_derived_exp(const rd_fit *C)
+{
+	whisker_rd_fit *r = C->r;
+	const double *p = C->p, *cov = C->cov;
+	int np = C->P.np;
+#define SE(j) sqrt(cov[(j) * np + (j)])
+	r->amp = p[EA]; r->u_amp = SE(EA);
+	r->sigma = p[ES]; r->u_sigma = SE(ES);
+	r->offset = p[EC]; r->u_offset = SE(EC);
+	r->drift = C->P.drift ? p[ED] : 0;
+	r->u_drift = C->P.drift ? SE(ED) : 0;
+#undef SE
+	r->cov_sw[0] = cov[ES * np + ES];
+	r->peaks = 0;
+	r->cycles = 0;
+	whisker_warn(&r->warn, WHISKER_W03, 1,
+	             "the record does not oscillate: exponential decay fitted (sigma = %.4g 1/s); overdamped or unresolved, so fd, zeta, B and the log decrement are not determined",
+	             r->sigma);
+}
+
+/* Derived values of either model, and the settling times. */
+static void rd_derived(rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+
+	r->J = o->J; r->u_J = isfinite(o->u_J) ? o->u_J : 0;
 	r->fd = r->u_fd = r->wn = r->fn = r->u_fn = r->zeta = r->u_zeta = NAN;
 	r->Q = r->u_Q = r->logdec = r->u_logdec = r->wd = r->u_wd = NAN;
 	r->phase = r->u_phase = NAN;
@@ -1103,135 +1870,161 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	r->J_eff = r->u_J_eff = r->B_K = r->u_B_K = NAN;
 	r->sigma_change = NAN;
 	r->cycles = NAN;
-
-	if (oscillating) {
-		double a = p[PA], b = p[PB], A = hypot(a, b);
-		double c_ab = cov[PA * np + PB];
-		r->amp = A;
-		r->u_amp = sqrt((a * a * cov[PA * np + PA] + 2 * a * b * c_ab +
-		                 b * b * cov[PB * np + PB])) / A;
-		r->phase = atan2(-b, a);
-		r->u_phase = sqrt(b * b * cov[PA * np + PA] - 2 * a * b * c_ab +
-		                  a * a * cov[PB * np + PB]) / (A * A);
-		r->sigma = p[PS]; r->u_sigma = SE(PS);
-		r->wd = p[PW]; r->u_wd = SE(PW);
-		r->offset = p[PC]; r->u_offset = SE(PC);
-		r->drift = P.drift ? p[PD] : 0;
-		r->u_drift = P.drift ? SE(PD) : 0;
-		double C[3] = { cov[PS * np + PS], cov[PS * np + PW], cov[PW * np + PW] };
-		memcpy(r->cov_sw, C, sizeof C);
-		double s = r->sigma, wd = r->wd, wn2 = s * s + wd * wd, wn = sqrt(wn2);
-		/* MODEL.md eq 8 check (d): wn^2 = wd^2 + sigma^2, zeta = sigma/wn */
-		r->fd = wd / (2 * M_PI); r->u_fd = r->u_wd / (2 * M_PI);
-		r->wn = wn; r->fn = wn / (2 * M_PI);
-		r->u_fn = sqrt(var2(s / wn, wd / wn, C)) / (2 * M_PI);
-		r->zeta = s / wn;
-		r->u_zeta = sqrt(var2(wd * wd / (wn2 * wn), -s * wd / (wn2 * wn), C));
-		r->Q = wn / (2 * s);
-		r->u_Q = r->u_zeta / (2 * r->zeta * r->zeta);
-		/* log decrement between same-sign peaks: 2 pi sigma/wd */
-		r->logdec = 2 * M_PI * s / wd;
-		r->u_logdec = sqrt(var2(2 * M_PI / wd, -2 * M_PI * s / (wd * wd), C));
-		if (isfinite(o->J)) {
-			double J = o->J, uJ = r->u_J;
-			r->B = 2 * J * s;
-			r->u_B = sqrt(4 * s * s * uJ * uJ + 4 * J * J * C[0]);
-			r->b1 = r->B - o->b2ell2;
-			r->u_b1 = r->u_B;
-			r->K_dyn = J * wn2;
-			r->u_K_dyn = sqrt(var2(2 * J * s, 2 * J * wd, C) + wn2 * wn2 * uJ * uJ);
-		}
-		if (isfinite(Kst)) {
-			double w4 = wn2 * wn2;
-			r->J_eff = Kst / wn2;
-			r->u_J_eff = sqrt(var2(-2 * Kst * s / w4, -2 * Kst * wd / w4, C) +
-			                  uK * uK / w4);
-			r->B_K = 2 * Kst * s / wn2;
-			r->u_B_K = sqrt(var2(2 * Kst * (wd * wd - s * s) / w4,
-			                     -4 * Kst * s * wd / w4, C) +
-			                4 * s * s / w4 * uK * uK);
-		}
-		/* cycles and peaks above the noise (3 x residual rms) */
-		double tsig = t[P.i1 - 1] - P.t0;
-		if (A > 3 * r->rms)
-			tsig = fmin(tsig, log(A / (3 * r->rms)) / s);
-		else
-			tsig = 0;
-		r->cycles = tsig * r->fd;
-		r->peaks = (int)floor(2 * r->cycles) + (tsig > 0);
-		/* sigma drift along the record (nonlinear damping): demodulated
-		 * envelope slopes of the first and second half of the cycles */
-		double s_a, u_a, s_b, u_b, dw;
-		double rest_c = p[PC], rest_d = P.drift ? p[PD] : 0;
-		double nz = r->rms;
-		rd_demod D;
-		int na = 0, nbk = 0;
-		if (demodulate(&P, wd, rest_c, rest_d, nz, &D) > 0) {
-			na = demod_slopes(&D, 0, D.n / 2, &s_a, &u_a, &dw);
-			nbk = demod_slopes(&D, D.n / 2, D.n, &s_b, &u_b, &dw);
-		}
-		demod_free(&D);
-		if (na >= 3 && nbk >= 3) {
-			r->sigma_change = (s_b - s_a) / s;
-			if (fabs(r->sigma_change) > 0.2 && fabs(s_b - s_a) > 3 * hypot(u_a, u_b))
-				whisker_warn(&r->warn, WHISKER_W10, 0,
-				             "sigma changes by %.0f %% along the record (nonlinear damping?): do not trust the fit",
-				             100 * r->sigma_change);
-		}
-	} else {
-		r->amp = p[EA]; r->u_amp = SE(EA);
-		r->sigma = p[ES]; r->u_sigma = SE(ES);
-		r->offset = p[EC]; r->u_offset = SE(EC);
-		r->drift = P.drift ? p[ED] : 0;
-		r->u_drift = P.drift ? SE(ED) : 0;
-		r->cov_sw[0] = cov[ES * np + ES];
-		r->peaks = 0;
-		r->cycles = 0;
-		whisker_warn(&r->warn, WHISKER_W03, 1,
-		             "the record does not oscillate: exponential decay fitted (sigma = %.4g 1/s); overdamped or unresolved, so fd, zeta, B and the log decrement are not determined",
-		             r->sigma);
-	}
+	if (C->oscillating)
+		rd_derived_osc(C);
+	else
+		rd_derived_exp(C);
 	/* settling: eq 8 convention t_s = 8J/B = 4/sigma, and ln(1/eps)/sigma */
 	r->ts = 4 / r->sigma;
 	r->u_ts = 4 * r->u_sigma / (r->sigma * r->sigma);
-	r->ts_eps = log(1 / (o->settle > 0 && o->settle < 1 ? o->settle : 0.02)) / r->sigma;
-#undef SE
+	r->ts_eps = log(1 / (o->settle > 0 && o->settle < 1 ? o->settle : RD_SETTLE)) / r->sigma;
+}
 
-	/* warnings (MODEL.md section 7) */
-	if (oscillating) {
-		if (r->zeta >= M_SQRT1_2)
-			whisker_warn(&r->warn, WHISKER_W03, 0,
-			             "zeta = %.3g >= 1/sqrt 2: no resonance peak (f_r undefined); report fn and fd",
-			             r->zeta);
-		else if (r->zeta < 1e-3)
-			whisker_warn(&r->warn, WHISKER_W03, 0,
-			             "zeta = %.3g < 1e-3: settling time very long (%.3g s)",
-			             r->zeta, r->ts);
-	}
-	{
-		char buf[400];
-		size_t k = 0;
-		buf[0] = '\0';
+/* Warnings (MODEL.md section 7): W03 on zeta, W10 on the fit's quality,
+ * W12 on J. */
+static void rd_warnings(const rd_fit *C)
+{
+	const whisker_rd_opts *o = C->o;
+	whisker_rd_fit *r = C->r;
+	int osc = C->oscillating;
+
+	if (osc)
+		whisker_warn_zeta_(&r->warn, r->zeta, r->ts);
+	char buf[400];
+	size_t k = 0;
+	buf[0] = '\0';
 #define ADDW(...) do { int q_ = snprintf(buf + k, sizeof buf - k, __VA_ARGS__); if (q_ > 0 && (size_t)q_ < sizeof buf - k) k += (size_t)q_; } while (0)
-		if (r->r2 < 0.99)
-			ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
-		if (oscillating && r->peaks < 5)
-			ADDW("%sonly %d ring-down peaks above the noise (< 5)", k ? "; " : "", r->peaks);
-		if (oscillating && r->fs < 20 * r->fd)
-			ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, 20 * r->fd);
-		if (k) {
-			if (r->warn.mask & (1u << WHISKER_W10))
-				ADDW("; %s", r->warn.text[WHISKER_W10]);
-			whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
-		}
+	if (C->sigma_drifts)
+		ADDW("sigma changes by %.0f %% along the record (nonlinear damping?)",
+		     100 * r->sigma_change);
+	if (r->r2 < RD_R2_MIN)
+		ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
+	if (osc && r->peaks < RD_PEAKS_MIN)
+		ADDW("%sonly %d ring-down peak%s above the noise (< 5)", k ? "; " : "",
+		     r->peaks, r->peaks == 1 ? "" : "s");
+	if (osc && r->fs < RD_FS_FD * r->fd)
+		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, RD_FS_FD * r->fd);
+	if (k)
+		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
 #undef ADDW
-	}
 	if (isfinite(o->J) && (o->J_from_geometry || !o->medium_known))
 		whisker_warn(&r->warn, WHISKER_W12, 0,
 		             o->J_from_geometry ?
 		             "J = %.4g kg m2 taken from the default geometry: B = 2 J sigma is only as good as J" :
 		             "ring-down medium unknown: J = %.4g kg m2 may lack or wrongly include added mass",
 		             o->J);
-	free(clip);
+}
+
+#define RD_DETECT 30       /* a ring-down explains 2 ln N + 30 noise      */
+                           /* variances more than offset and drift do    */
+#define RD_DECAY_SAMPLES 3 /* a decay resolved over >= 3 samples (1/sigma), */
+#define RD_DECAY_SAMPLES_EXP 8 /* 8 without an oscillation to follow       */
+
+/* Is there a ring-down at all?  The fitted decay must explain markedly
+ * more than a straight line (offset and drift) would: the drop in the
+ * residual sum of squares, in noise variances, beyond what fitting noise
+ * with a searched frequency and rate gives (about 2 ln N); and fd must
+ * lie clear of the Nyquist frequency. */
+static whisker_status rd_identifiable(const rd_fit *C, whisker_error *err)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y;
+	double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, syy = 0;
+	for (size_t i = P->i0; i < P->i1; i++) {
+		if (C->clip && C->clip[i])
+			continue;
+		double x = t[i] - P->t0, v = y[i] - y[P->i0];
+		sw++; st += x; sy += v; stt += x * x; sty += x * v; syy += v * v;
+	}
+	double ss0 = syy - sy * sy / sw;
+	if (P->drift) {
+		double sxx = stt - st * st / sw, sxy = sty - st * sy / sw;
+		if (sxx > 0)
+			ss0 -= sxy * sxy / sxx;
+	}
+	size_t dof = P->nobs - (size_t)P->np;
+	double s2 = 2 * C->F / (double)dof, gain = (ss0 - 2 * C->F) / s2;
+	double need = 2 * log((double)P->nobs) + RD_DETECT;
+	if (!(gain >= need))
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the decay model explains %.3g noise variances more than offset and drift over %zu samples, no more than noise would (%.3g needed)",
+		                    gain, P->nobs, need);
+	double rate = C->oscillating ? C->p[PS] : C->p[ES];
+	int ns = C->oscillating ? RD_DECAY_SAMPLES : RD_DECAY_SAMPLES_EXP;
+	if (rate * P->dt > 1.0 / ns)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: the fitted decay (sigma = %.4g 1/s) is over within %d samples",
+		                    rate, ns);
+	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: fd = %.4g Hz lies near the Nyquist frequency %.4g Hz (noise?)",
+		                    C->p[PW] / (2 * M_PI), 0.5 * C->r->fs);
 	return WHISKER_OK;
+}
+
+/* The model: oscillating when the spectrum has a peak and the fit
+ * resolves it, else (if allowed) exponential. */
+static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
+{
+	whisker_status st = WHISKER_OK;
+
+	C->oscillating = C->w > 0;
+	if (C->oscillating) {
+		if (rd_estimate_osc(C, &st)) {
+			if (st)
+				return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
+			C->oscillating = 0;
+		} else {
+			st = rd_refine_osc(C, err);
+			if (st)
+				return st;
+		}
+	} else if (!C->o->allow_exponential) {
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "the record does not oscillate: no spectral peak above DC");
+	}
+	if (!C->oscillating)
+		st = rd_fit_exponential(C, err);
+	if (!st)
+		st = rd_identifiable(C, err);
+	return st;
+}
+
+whisker_status whisker_fit_ringdown(const double *t, const double *y,
+                                    size_t n, const whisker_rd_opts *o_in,
+                                    whisker_rd_fit *r, whisker_error *err)
+{
+	whisker_rd_opts od;
+	rd_fit C;
+	whisker_status st;
+
+	if (!o_in) {
+		whisker_rd_defaults(&od);
+		o_in = &od;
+	}
+	memset(r, 0, sizeof *r);
+	st = rd_check_input(t, y, n, err);
+	if (st)
+		return st;
+	memset(&C, 0, sizeof C);
+	C.t = t; C.y = y; C.n = n; C.o = o_in; C.r = r;
+	st = rd_window(&C, err);
+	if (!st)
+		st = rd_clipping(&C, err);
+	if (!st)
+		st = rd_free_decay(&C, err);
+	if (!st)
+		st = rd_fit_from(&C, C.s0, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_retry_later(&C, err);
+	if (!st)
+		st = rd_covariance(&C, err);
+	if (!st) {
+		rd_window_stats(&C);
+		rd_derived(&C);
+		rd_warnings(&C);
+	}
+	free(C.clip);
+	free(C.lpk);
+	return st;
 }
