@@ -32,6 +32,8 @@ CFLAGS  ?= $(OPT)
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow -Wno-unused-parameter -fPIC $(SANFLAGS)
 CPPFLAGS += -Iinclude -Isrc/lib -I$(B)/gen $(NLOPT_CFLAGS) -DWHISKER_DATADIR='"$(PREFIX)/share/whisker"'
 LDFLAGS += $(SANFLAGS)
+# programs record only the shared libraries they use (SUNDIALS: whisker-sim)
+PROG_LDFLAGS := -Wl,--as-needed
 LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) $(SUNDIALS_LIBS) -lpthread -lm
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
@@ -77,7 +79,7 @@ $(B)/whisker.pc: whisker.pc.in Makefile $(B)/prefix
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@VERSION@|$(VERSION)|g' whisker.pc.in > $@
 $(B)/bin/%: $(B)/obj/cli/%.o $(CLI_COMMON) $(B)/libwhisker.a
 	@mkdir -p $(@D)
-	$(CC) $(LDFLAGS) -o $@ $< $(CLI_COMMON) $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)
+	$(CC) $(LDFLAGS) $(PROG_LDFLAGS) -o $@ $< $(CLI_COMMON) $(B)/libwhisker.a $(LIBS)
 $(B)/tests/%: tests/unit/%.c tests/unit/tap.h $(B)/libwhisker.a $(wildcard include/*.h) $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS) $(SUNDIALS_LIBS)

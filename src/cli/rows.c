@@ -210,7 +210,9 @@ static uint64_t preflight(const cli *c, cli_row_fn row, void *ctx, whisker_error
 		}
 		memset(&wo, 0, sizeof wo);
 		wo.notext = 1;
-		if (row(ctx, r, NULL, &wo, err) != WHISKER_OK)
+		/* a value out of its domain (a usage error); whatever else a
+		 * row may meet is reported when the row is computed */
+		if (row(ctx, r, NULL, &wo, err) == WHISKER_EUSAGE)
 			return r + 1;
 	}
 	return 0;
@@ -319,7 +321,11 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		} else {
 			char msg[1200];
 			whisker_error_format(&bp->err, msg, sizeof msg);
-			st = whisker_fail(&err, WHISKER_EUSAGE, NULL, 0, NULL, "%s %llu: %s", what,
+			/* a usage error stays one (64); no solution (1) and bad
+			 * data (65) keep their codes */
+			whisker_status fst = bp->fail_st == WHISKER_ENOSOLUTION || bp->fail_st == WHISKER_EDATA ?
+			                     bp->fail_st : WHISKER_EUSAGE;
+			st = whisker_fail(&err, fst, NULL, 0, NULL, "%s %llu: %s", what,
 			                  (unsigned long long)bp->fail_row + 1, msg);
 		}
 	}
