@@ -912,6 +912,29 @@ double whisker_implied_n(double value, double material, double D, double h);
 whisker_status whisker_fit_n(const whisker_n_row *rows, size_t m,
                              whisker_n_fit *r, whisker_error *err);
 
+/* The modules of a fit of n from CSV tables: columns module (or preset,
+ * name), modulus (E1) and k1, and/or viscosity (mu1) and b1, optional
+ * u_k1, u_b1, membrane_diameter, membrane_thickness (else D and h given);
+ * an empty cell is "not given".  Each read appends to t (zero it first). */
+typedef struct {
+	char name[64];          /* module cell, or file:line             */
+	char file[256];
+	long line;
+} whisker_n_src;
+typedef struct {
+	whisker_n_row *rows;
+	whisker_n_src *src;     /* where each row came from              */
+	size_t m, cap;
+	size_t skipped;         /* rows skipped (skip_bad)               */
+} whisker_n_table;
+whisker_status whisker_n_table_read(whisker_n_table *t, const char *path,
+                                    double D, double h, int skip_bad,
+                                    whisker_error *err);
+/* An error of whisker_fit_n about row i: give it that row's file and line. */
+whisker_status whisker_n_table_locate(const whisker_n_table *t, whisker_status st,
+                                      whisker_error *err);
+void whisker_n_table_free(whisker_n_table *t);
+
 /* ------------------------------------------------------------------ */
 /* One module: scale + ring-down                                       */
 /* ------------------------------------------------------------------ */

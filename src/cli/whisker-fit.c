@@ -572,12 +572,6 @@ out:
 
 /* n: rows of (module), modulus, k1[, u_k1], viscosity, b1[, u_b1],
  * optional membrane_diameter, membrane_thickness (else the options). */
-typedef struct {
-	char name[64];
-	char file[256];
-	long line;
-} n_src;
-
 static int run_n(options *o)
 {
 	whisker_design d;
@@ -586,72 +580,13 @@ static int run_n(options *o)
 	const char *stdin_only[] = { "-" };
 	char **files = o->nfiles ? o->files : (char **)stdin_only;
 	int nf = o->nfiles ? o->nfiles : 1;
-	whisker_n_row *rows = NULL;
-	n_src *src = NULL;
-	size_t m = 0, cap = 0;
+	whisker_n_table t = { 0 };
 	if (st)
 		return cli_fail(&o->c, st, &err);
-	static const char *const mod_alias[] = { "preset", "name", NULL };
-	static const char *const e_alias[] = { "E1", NULL };
-	static const char *const mu_alias[] = { "mu1", NULL };
-	const unsigned opt = WHISKER_LOG_EMPTY_NAN; /* an empty cell: not given */
-	static const whisker_log_col spec[9] = {
-		{ .name = "module", .aliases = mod_alias, .flags = WHISKER_LOG_TEXT },
-		{ .name = "modulus", .aliases = e_alias, .si_unit = "Pa", .flags = opt },
-		{ .name = "viscosity", .aliases = mu_alias, .si_unit = "Pa s", .flags = opt },
-		{ .name = "k1", .si_unit = "N m/rad", .flags = opt },
-		{ .name = "b1", .si_unit = "N m s/rad", .flags = opt },
-		{ .name = "u_k1", .si_unit = "N m/rad", .flags = opt },
-		{ .name = "u_b1", .si_unit = "N m s/rad", .flags = opt },
-		{ .name = "membrane_diameter", .si_unit = "m", .flags = opt },
-		{ .name = "membrane_thickness", .si_unit = "m", .flags = opt },
-	};
-	whisker_log_opts lo;
-	whisker_log_defaults(&lo);
-	lo.skip_bad_rows = o->c.skip_bad;
-	for (int i = 0; i < nf && !st; i++) {
-		whisker_log_stream *ls;
-		double v[9];
-		if ((st = whisker_log_open(&ls, files[i], spec, 9, &lo, &err)))
-			break;
-		const whisker_log *li = whisker_log_info(ls);
-		if ((li->column[3] < 0 || li->column[1] < 0) && (li->column[4] < 0 || li->column[2] < 0))
-			st = whisker_fail(&err, WHISKER_EDATA, li->path, li->header_line, NULL,
-			                  "need columns modulus and k1, or viscosity and b1");
-		while (!st) {
-			int got;
-			if ((st = whisker_log_next(ls, &got, v, &err)) || !got)
-				break;
-			if (m == cap) {
-				cap = cap ? 2 * cap : 16;
-				whisker_n_row *nr = realloc(rows, cap * sizeof *rows);
-				if (nr)
-					rows = nr;
-				n_src *ns = realloc(src, cap * sizeof *src);
-				if (ns)
-					src = ns;
-				if (!nr || !ns) {
-					st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
-					break;
-				}
-			}
-			whisker_n_row *r = &rows[m];
-			r->E1 = v[1]; r->mu1 = v[2]; r->k1 = v[3]; r->b1 = v[4];
-			r->u_k1 = v[5]; r->u_b1 = v[6];
-			r->D = isnan(v[7]) ? d.geom.D : v[7];
-			r->h = isnan(v[8]) ? d.geom.h : v[8];
-			n_src *q = &src[m];
-			snprintf(q->file, sizeof q->file, "%s", li->path);
-			q->line = whisker_log_line(ls);
-			if (li->column[0] >= 0)
-				snprintf(q->name, sizeof q->name, "%s", whisker_log_text(ls, 0));
-			else
-				snprintf(q->name, sizeof q->name, "%.40s:%ld", li->path, q->line);
-			m++;
-		}
-		o->c.skipped += (long)li->skipped;
-		whisker_log_close(ls);
-	}
+	for (int i = 0; i < nf && !st; i++)
+		st = whisker_n_table_read(&t, files[i], d.geom.D, d.geom.h, o->c.skip_bad, &err);
+	o->c.skipped += (long)t.skipped;
+	size_t m = t.m;
 	double *nk = NULL, *nb = NULL, *kv = NULL;
 	whisker_n_fit f;
 	if (!st) {
@@ -660,13 +595,7 @@ static int run_n(options *o)
 			st = whisker_fail(&err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 		} else {
 			f.n_k = nk; f.n_b = nb; f.kv_ratio = kv;
-			st = whisker_fit_n(rows, m, &f, &err);
-			/* a row's error: its file and line */
-			if (st && !err.file[0] && err.line > 0 && (size_t)err.line <= m) {
-				const n_src *q = &src[err.line - 1];
-				snprintf(err.file, sizeof err.file, "%s", q->file);
-				err.line = q->line;
-			}
+			st = whisker_n_table_locate(&t, whisker_fit_n(t.rows, m, &f, &err), &err);
 		}
 	}
 	int rc = 0;
@@ -693,7 +622,7 @@ static int run_n(options *o)
 		n_out r = { "pooled", f.n_k_pooled, f.u_n_k, f.n_b_pooled, f.u_n_b, NAN, f.warn };
 		const void *recs[CLI_SLOT_MAX] = { NULL, &r };
 		if (i < m) {
-			r = (n_out){ src[i].name, nk[i], NAN, nb[i], NAN, kv[i], { 0 } };
+			r = (n_out){ t.src[i].name, nk[i], NAN, nb[i], NAN, kv[i], { 0 } };
 			r.w.notext = 1;
 			/* this row's share of the pooled W08 */
 			if (fabs(kv[i] - 1) > WHISKER_KV_TOL)
@@ -705,7 +634,8 @@ static int run_n(options *o)
 	rc = cli_finish(&o->c, st, &err);
 	cli_layout_free(&L);
 out:
-	free(rows); free(src); free(nk); free(nb); free(kv);
+	whisker_n_table_free(&t);
+	free(nk); free(nb); free(kv);
 	return rc;
 }
 

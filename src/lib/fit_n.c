@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* Row i as a point of y = n x, x = material I/h (eq 5); 0 if unusable. */
@@ -164,4 +165,96 @@ whisker_status whisker_fit_module(const whisker_scale_fit *s,
 	whisker_frequencies(K, m->B, m->J_eff, &f);
 	m->fr = f.has_fr ? f.fr : NAN;
 	return WHISKER_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* The table of modules a fit of n reads                               */
+
+void whisker_n_table_free(whisker_n_table *t)
+{
+	free(t->rows);
+	free(t->src);
+	memset(t, 0, sizeof *t);
+}
+
+static whisker_status n_push(whisker_n_table *t, whisker_error *err)
+{
+	if (t->m < t->cap)
+		return WHISKER_OK;
+	size_t cap = t->cap ? 2 * t->cap : 16;
+	whisker_n_row *nr = realloc(t->rows, cap * sizeof *nr);
+	if (nr)
+		t->rows = nr;
+	whisker_n_src *ns = realloc(t->src, cap * sizeof *ns);
+	if (ns)
+		t->src = ns;
+	if (!nr || !ns)
+		return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+	t->cap = cap;
+	return WHISKER_OK;
+}
+
+whisker_status whisker_n_table_read(whisker_n_table *t, const char *path, double D, double h,
+                                    int skip_bad, whisker_error *err)
+{
+	static const char *const mod_alias[] = { "preset", "name", NULL };
+	static const char *const e_alias[] = { "E1", NULL };
+	static const char *const mu_alias[] = { "mu1", NULL };
+	enum { opt = WHISKER_LOG_EMPTY_NAN }; /* an empty cell: not given */
+	static const whisker_log_col spec[9] = {
+		{ .name = "module", .aliases = mod_alias, .flags = WHISKER_LOG_TEXT },
+		{ .name = "modulus", .aliases = e_alias, .si_unit = "Pa", .flags = opt },
+		{ .name = "viscosity", .aliases = mu_alias, .si_unit = "Pa s", .flags = opt },
+		{ .name = "k1", .si_unit = "N m/rad", .flags = opt },
+		{ .name = "b1", .si_unit = "N m s/rad", .flags = opt },
+		{ .name = "u_k1", .si_unit = "N m/rad", .flags = opt },
+		{ .name = "u_b1", .si_unit = "N m s/rad", .flags = opt },
+		{ .name = "membrane_diameter", .si_unit = "m", .flags = opt },
+		{ .name = "membrane_thickness", .si_unit = "m", .flags = opt },
+	};
+	whisker_log_opts lo;
+	whisker_log_stream *ls;
+	whisker_status st;
+	double v[9];
+
+	whisker_log_defaults(&lo);
+	lo.skip_bad_rows = skip_bad;
+	if ((st = whisker_log_open(&ls, path, spec, 9, &lo, err)))
+		return st;
+	const whisker_log *li = whisker_log_info(ls);
+	if ((li->column[3] < 0 || li->column[1] < 0) && (li->column[4] < 0 || li->column[2] < 0))
+		st = whisker_fail(err, WHISKER_EDATA, li->path, li->header_line, NULL,
+		                  "need columns modulus and k1, or viscosity and b1");
+	while (!st) {
+		int got;
+		if ((st = whisker_log_next(ls, &got, v, err)) || !got || (st = n_push(t, err)))
+			break;
+		whisker_n_row *r = &t->rows[t->m];
+		whisker_n_src *q = &t->src[t->m];
+		r->E1 = v[1]; r->mu1 = v[2]; r->k1 = v[3]; r->b1 = v[4];
+		r->u_k1 = v[5]; r->u_b1 = v[6];
+		r->D = isnan(v[7]) ? D : v[7];
+		r->h = isnan(v[8]) ? h : v[8];
+		snprintf(q->file, sizeof q->file, "%s", li->path);
+		q->line = whisker_log_line(ls);
+		if (li->column[0] >= 0)
+			snprintf(q->name, sizeof q->name, "%s", whisker_log_text(ls, 0));
+		else
+			snprintf(q->name, sizeof q->name, "%.40s:%ld", li->path, q->line);
+		t->m++;
+	}
+	t->skipped += li->skipped;
+	whisker_log_close(ls);
+	return st;
+}
+
+whisker_status whisker_n_table_locate(const whisker_n_table *t, whisker_status st,
+                                      whisker_error *err)
+{
+	if (st && !err->file[0] && err->line > 0 && (size_t)err->line <= t->m) {
+		const whisker_n_src *q = &t->src[err->line - 1];
+		snprintf(err->file, sizeof err->file, "%s", q->file);
+		err->line = q->line;
+	}
+	return st;
 }
