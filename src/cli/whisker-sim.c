@@ -471,6 +471,9 @@ static int freq_response(options *o)
 		if (!(st = cli_layout_add_sweeps(&L, c, 2, offsetof(sweep_rec, v))))
 			st = cli_layout_add(&L, t + 1, n - 1, 1);
 	}
+	/* a bad --columns is a usage error found before any work or note */
+	if (!st)
+		st = cli_layout_select(c, &L, &err);
 	/* the peak of one design over the whole band (not per shard) */
 	if (!st && (o->peak || (c->nsweep == 1 && !c->shard_n)) &&
 	    !(st = whisker_sim_peak(&o->m, &o->so, o->dsg.F0, band[0], band[1], &pt, &pg, &err)))

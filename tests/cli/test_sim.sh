@@ -169,4 +169,8 @@ rc=$?
 [ "$rc" -eq 1 ] && [ ! -e frfail.csv ] && grep -q 'CV_TOO_MUCH_ACC' cv.err
 ok $? "a simulated frequency-response row CVODE cannot finish: exit 1 (not 64), no -o file (exit $rc)"
 
+# a bad --columns is refused before the peak is computed or printed
+expect_fail 64 'no output column "nope"' "--freq-response --columns nope: one message, no peak note" -- \
+	"$S" --preset EF10 --warnings none --columns nope --freq-response 1Hz:1kHz:3
+
 done_testing
