@@ -245,6 +245,16 @@ static void with_article(const char *name, char *buf, size_t size)
 }
 
 /* Name of the dimension of a parsed unit, or NULL. */
+/* udunits converts reciprocal units into each other (s into Hz as 1/x):
+ * a time is not a frequency, so that is a unit of the wrong dimension. */
+static int reciprocal_locked(const ut_unit *from, const ut_unit *to)
+{
+	ut_unit *q = ut_divide(from, to);
+	int r = !q || !ut_are_convertible(q, ut_get_dimensionless_unit_one(sys));
+	ut_free(q);
+	return r;
+}
+
 static const char *dimension_of_locked(const ut_unit *u)
 {
 	int p = rad_power(u);
@@ -252,7 +262,7 @@ static const char *dimension_of_locked(const ut_unit *u)
 
 	for (i = 0; i < NDIMS; i++)
 		if (dim_units[i] && ut_are_convertible(u, dim_units[i]) &&
-		    rad_power(dim_units[i]) == p)
+		    !reciprocal_locked(u, dim_units[i]) && rad_power(dim_units[i]) == p)
 			return dims[i].name;
 	return NULL;
 }
@@ -356,7 +366,7 @@ static whisker_status factor_locked(const char *unit, const char *si_unit,
 	}
 	/* udunits takes rad as 1, so "5%" would pass as an angle: a plain
 	 * angle must be given in an angle unit (or as a bare number). */
-	if (!ut_are_convertible(from, to) ||
+	if (!ut_are_convertible(from, to) || reciprocal_locked(from, to) ||
 	    (strcmp(si_unit, "rad") == 0 && pf != 1)) {
 		const char *got = dimension_of_locked(from);
 		char want[96], gotp[96];

@@ -129,6 +129,15 @@ int main(void)
 	    "3m: expected an angle (rad), got a length (m)");
 	bad("5%", "rad", WHISKER_EUSAGE, "expected an angle (rad)");
 	bad("3 kg", "N", WHISKER_EUSAGE, "expected a force (N), got a mass (kg)");
+	/* udunits converts reciprocals (s into Hz as 1/x): a time is not a
+	 * frequency, nor the other way round */
+	bad("2s", "Hz", WHISKER_EUSAGE, "2s: expected a frequency (Hz), got a time (s)");
+	bad("0s", "Hz", WHISKER_EUSAGE, "expected a frequency (Hz), got a time (s)");
+	bad("5 min", "Hz", WHISKER_EUSAGE, "expected a frequency (Hz), got a time (min)");
+	bad("2Hz", "s", WHISKER_EUSAGE, "2Hz: expected a time (s), got a frequency (Hz)");
+	bad("1 kHz", "s", WHISKER_EUSAGE, "expected a time (s), got a frequency (kHz)");
+	bad("60 rpm", "s", WHISKER_EUSAGE, "expected a time (s), got an angular velocity (rpm)");
+	bad("3 m", "1/m", WHISKER_EUSAGE, "got a length (m)");
 	bad("3foo", "Pa", WHISKER_EUSAGE, "3foo: unknown unit \"foo\"");
 	bad("3 m 2", "m", WHISKER_EUSAGE, "unknown unit \"m 2\"");
 	bad("3 1000", "m", WHISKER_EUSAGE, "unknown unit \"1000\"");
