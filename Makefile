@@ -5,7 +5,7 @@
 #   make deps       Debian packages the build and tests need (deps-bench: peers)
 #   make demo       the main job on the shipped data
 #   make bench      benchmarks;  make figures  plots of the shipped logs
-#   make fuzz       libFuzzer on the CSV and unit parsers (FUZZ_SECONDS=60)
+#   make fuzz       libFuzzer on every input path (FUZZ_SECONDS=60 each)
 #   make install PREFIX=...;  make uninstall;  make clean
 
 PREFIX  ?= /usr/local
@@ -115,18 +115,48 @@ demo: all
 bench: all $(BENCHES) $(B)/bin/whisker-gen deps-bench
 	@sh bench/run.sh $(B)
 
-# libFuzzer over the CSV reader and the number and unit parsers (clang):
-# make fuzz FUZZ_SECONDS=600.  Crashes land in build-fuzz/ as crash-*.
+# libFuzzer, one harness per input path (tests/fuzz/fuzz_*.c, clang): the
+# CSV and log readers and the number parser (csv), option values and units
+# of every dimension through the programs' frame (options), the materials
+# library (materials), the calibration record (calib) and sim's force and
+# flow records (sim).  make fuzz FUZZ_SECONDS=600 runs each that long;
+# FUZZERS=sim runs one.  Crashes land in build-fuzz/ as crash-*.
 FUZZ_SECONDS ?= 60
+FUZZERS ?= $(patsubst tests/fuzz/%.c,%,$(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_CC := clang -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -O1 -g
 fuzz: $(B)/gen/presets.inc
-	@mkdir -p build-fuzz/obj build-fuzz/corpus
-	@for f in $(LIB_SRC); do clang -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -O1 -g \
-		-fsanitize=fuzzer-no-link,address,undefined -Iinclude -Isrc/lib -I$(B)/gen \
-		-c $$f -o build-fuzz/obj/$$(basename $$f .c).o || exit 1; done
-	clang -fsanitize=fuzzer,address,undefined -g -O1 -Iinclude tests/fuzz/fuzz_csv.c build-fuzz/obj/*.o \
-		$(LIBS) -o build-fuzz/fuzz_csv
-	cp tests/bad/*.csv tests/data/*.csv build-fuzz/corpus/
-	cd build-fuzz && ./fuzz_csv -max_total_time=$(FUZZ_SECONDS) -max_len=4096 corpus
+	@mkdir -p build-fuzz/obj build-fuzz/obj-cli
+	@for f in $(LIB_SRC); do $(FUZZ_CC) -fsanitize=fuzzer-no-link,address,undefined \
+		-Iinclude -Isrc/lib -I$(B)/gen -c $$f -o build-fuzz/obj/$$(basename $$f .c).o || exit 1; done
+	@for f in $(CLI_SRC); do $(FUZZ_CC) -fsanitize=fuzzer-no-link,address,undefined \
+		-Iinclude -Isrc/lib -Isrc/cli -c $$f -o build-fuzz/obj-cli/$$(basename $$f .c).o || exit 1; done
+	@for h in $(FUZZERS); do \
+		cli=; [ $$h = fuzz_options ] && cli="build-fuzz/obj-cli/*.o"; \
+		echo "clang ... tests/fuzz/$$h.c -o build-fuzz/$$h"; \
+		$(FUZZ_CC) -fsanitize=fuzzer,address,undefined -Iinclude -Isrc/cli tests/fuzz/$$h.c \
+			build-fuzz/obj/*.o $$cli $(LIBS) -o build-fuzz/$$h || exit 1; \
+		mkdir -p build-fuzz/corpus-$$h; \
+		case $$h in \
+		fuzz_csv) cp tests/bad/*.csv tests/data/*.csv build-fuzz/corpus-$$h/ ;; \
+		fuzz_materials) cp data/materials.csv tests/bad/*.csv build-fuzz/corpus-$$h/ ;; \
+		fuzz_calib) cp data/bench-ef10.csv tests/bad/*.csv build-fuzz/corpus-$$h/; \
+			build/bin/whisker-calib tow --preset EF10 --bench data/bench-ef10.csv data/tow-ef10.csv \
+				>build-fuzz/corpus-$$h/cal.csv 2>/dev/null; \
+			build/bin/whisker-calib tow --preset EF10 --format json --bench data/bench-ef10.csv \
+				data/tow-ef10.csv >build-fuzz/corpus-$$h/cal.json 2>/dev/null; true ;; \
+		fuzz_sim) for f in tests/bad/sim/*.csv; do { printf '\000'; head -c 3000 $$f; } \
+				>build-fuzz/corpus-$$h/F-$$(basename $$f); { printf '\001'; head -c 3000 $$f; } \
+				>build-fuzz/corpus-$$h/U-$$(basename $$f); done; \
+			{ printf '\001'; head -20 data/flow-cylinder.csv; } >build-fuzz/corpus-$$h/flow.csv ;; \
+		fuzz_options) printf 'Alength=0.1:0.3:5\nDlog:1e5:1e7:3\n' >build-fuzz/corpus-$$h/a; \
+			printf 'D3/8\nE4\nF6\n\200170mm\n\2013psi\n\20212Hz\n\20315deg\n' >build-fuzz/corpus-$$h/b ;; \
+		esac; \
+	done
+	@for h in $(FUZZERS); do \
+		echo "== $$h, $(FUZZ_SECONDS) s"; \
+		(cd build-fuzz && ./$$h -max_total_time=$(FUZZ_SECONDS) -max_len=4096 -close_fd_mask=2 \
+			-print_final_stats=1 corpus-$$h) || exit 1; \
+	done
 
 # The plots of the shipped (synthetic) logs: data, fit and residuals.
 figures: all
