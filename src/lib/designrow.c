@@ -4,6 +4,7 @@
  * files, and any program that takes designs from a file, read them here. */
 #include "whisker.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -13,6 +14,122 @@ static long header_line(const whisker_csv *csv)
 {
 	long l = whisker_csv_line(csv);
 	return l > 0 ? l : 1;
+}
+
+/* Edit distance of a and b, case-insensitive, an adjacent transposition
+ * counting one ("lenght" -> "length": 1); stops counting above 9. */
+static size_t edit_distance(const char *a, const char *b)
+{
+	size_t na = strlen(a), nb = strlen(b);
+	size_t d[3][65];
+
+	if (na > 64 || nb > 64)
+		return 10;
+	for (size_t j = 0; j <= nb; j++)
+		d[0][j] = j;
+	for (size_t i = 1; i <= na; i++) {
+		size_t *r = d[i % 3], *p = d[(i - 1) % 3], *pp = d[(i + 1) % 3];
+		r[0] = i;
+		for (size_t j = 1; j <= nb; j++) {
+			int ca = tolower((unsigned char)a[i - 1]), cb = tolower((unsigned char)b[j - 1]);
+			size_t v = p[j - 1] + (ca != cb);
+			if (p[j] + 1 < v)
+				v = p[j] + 1;
+			if (r[j - 1] + 1 < v)
+				v = r[j - 1] + 1;
+			if (i > 1 && j > 1 && ca == tolower((unsigned char)b[j - 2]) &&
+			    tolower((unsigned char)a[i - 2]) == cb && pp[j - 2] + 1 < v)
+				v = pp[j - 2] + 1;
+			r[j] = v;
+		}
+	}
+	return d[na % 3][nb] > 9 ? 10 : d[na % 3][nb];
+}
+
+static int in_table(const whisker_column *t, size_t n, const char *name)
+{
+	for (size_t i = 0; i < n; i++)
+		if (t[i].name && !strcasecmp(t[i].name, name))
+			return 1;
+	return 0;
+}
+
+/* A column one of the programs writes (predictions, fit results, a
+ * design's solution, file and warning columns), so that their output,
+ * with or without units in the header, reads back in as design rows. */
+static int output_column(const char *name)
+{
+	static const char *const extra[] = {
+		"status", "solved", "solved_value", "alt_value", "limit", "warnings", "file",
+		"model", "module", "n_k", "n_b", "kv_ratio", "name", "note", "label", NULL
+	};
+	const whisker_column *(*const tables[])(size_t *) = {
+		whisker_prediction_columns, whisker_rd_columns, whisker_scale_columns,
+		whisker_module_columns
+	};
+	size_t n;
+
+	for (size_t i = 0; extra[i]; i++)
+		if (!strcasecmp(name, extra[i]))
+			return 1;
+	if (!strncasecmp(name, "target_", 7) || whisker_target_lookup(name) >= 0)
+		return 1;
+	for (size_t i = 0; i < sizeof tables / sizeof tables[0]; i++) {
+		const whisker_column *t = tables[i](&n);
+		if (in_table(t, n, name))
+			return 1;
+	}
+	/* u_X: the uncertainty of an output column X */
+	return !strncasecmp(name, "u_", 2) && name[2] && output_column(name + 2);
+}
+
+/* The vocabulary name (batch spelling) nearest to name, and its distance. */
+static const char *nearest_name(const char *name, size_t *dist)
+{
+	static const char *const other[] = { "preset", "medium", NULL };
+	const char *best = NULL;
+	size_t bd = 11;
+
+	for (size_t id = 0; id < whisker_param_count(); id++) {
+		const whisker_param_info *p = whisker_param_get(id);
+		size_t d1 = edit_distance(name, p->column), d2 = edit_distance(name, p->name);
+		if (d2 < d1)
+			d1 = d2;
+		if (d1 < bd) {
+			bd = d1;
+			best = p->column;
+		}
+	}
+	for (size_t i = 0; other[i]; i++) {
+		size_t d = edit_distance(name, other[i]);
+		if (d < bd) {
+			bd = d;
+			best = other[i];
+		}
+	}
+	*dist = bd;
+	return best;
+}
+
+/* A header cell that is none of ours: a misspelling when it carries a
+ * unit or lies close to a vocabulary name (1 edit for names up to 5
+ * characters, 2 above); plain text columns (name, note) pass. */
+static whisker_status check_unknown(const whisker_csv *csv, size_t col, whisker_error *err)
+{
+	const char *name = whisker_csv_colname(csv, col);
+	const char *unit = whisker_csv_colunit(csv, col);
+	const char *base = !strncasecmp(name, "u_", 2) && name[2] ? name + 2 : name;
+	size_t d, len = strlen(base);
+	const char *near;
+
+	if (!*name || output_column(name))
+		return WHISKER_OK;
+	near = nearest_name(base, &d);
+	if (!near || ((!unit || !*unit) && d > (len > 5 ? 2u : 1u)) || ((!unit || !*unit) && d >= len))
+		return WHISKER_OK;
+	return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), header_line(csv), NULL,
+	                    "column \"%s\": not a parameter; did you mean \"%s%s\"?", name,
+	                    base != name ? "u_" : "", near);
 }
 
 whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
@@ -55,6 +172,8 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 		} else if (!strcasecmp(name, "medium")) {
 			m->medium_col = (long)col;
 			m->known++;
+		} else if ((st = check_unknown(csv, col, err))) {
+			return st;
 		}
 	}
 	return WHISKER_OK;

@@ -1,0 +1,55 @@
+#!/bin/sh
+# Design inputs and outputs: misspelled batch columns are errors naming the
+# nearest vocabulary name, while the programs' own output reads back in.
+. "$WHISKER_TOP/tests/cli/lib.sh"
+D="$WHISKER_BIN/whisker-design"
+F="$WHISKER_BIN/whisker-fit"
+DATA="$WHISKER_TOP/data"
+cd "$T" || exit 1
+
+# --- misspelled columns -------------------------------------------------
+printf 'name,lenght[mm],modulus[kPa]\na,120,20\n' >typo.csv
+expect_fail 65 'typo.csv:1: column "lenght": not a parameter; did you mean "length"?' \
+	"a transposed name with a unit is an error naming the nearest" -- "$D" --preset EF10 typo.csv
+printf 'length,modulsu\n0.12,20e3\n' >typo2.csv
+expect_fail 65 'column "modulsu": not a parameter; did you mean "modulus"?' \
+	"a near name without a unit is an error" -- "$D" --preset EF10 typo2.csv
+printf 'length,whisker_diamter\n0.12,1e-4\n' >typo3.csv
+expect_fail 65 'did you mean "whisker_diameter"?' "two edits away from a long name" -- "$D" --preset EF10 typo3.csv
+printf 'length,u_lenght\n0.12,1e-3\n' >typo4.csv
+expect_fail 65 'column "u_lenght": not a parameter; did you mean "u_length"?' \
+	"a misspelled uncertainty column" -- "$D" --preset EF10 typo4.csv
+printf 'length,width[mm]\n0.12,3\n' >unit.csv
+expect_fail 65 'column "width": not a parameter; did you mean' \
+	"an unknown column carrying a unit is an error" -- "$D" --preset EF10 unit.csv
+printf 'name,note,label,length\na,first,x,0.12\n' >text.csv
+"$D" --preset EF10 text.csv >text.out 2>/dev/null
+ok $? "plain text columns (name, note, label) pass"
+is_eq "$(csv_get text.out note)" first "a text column is echoed"
+"$D" --preset EF10 "$WHISKER_TOP/examples/designs.csv" >ex.csv 2>/dev/null
+ok $? "the example batch file still runs"
+
+# --- the programs' own output pipes back in -------------------------------
+roundtrip() { # roundtrip DESCRIPTION FILE: FILE read as design rows
+	"$D" --preset EF10 "$2" >rt.out 2>rt.err; rc=$?
+	ok $rc "$1 reads back in ($(grep -v ': warning: ' rt.err | head -1))"
+}
+"$D" --preset EF10 ex.csv >/dev/null 2>&1
+for u in "" --units; do
+	"$D" --preset EF10 $u "$WHISKER_TOP/examples/designs.csv" >d1.csv 2>/dev/null
+	roundtrip "whisker-design batch output $u" d1.csv
+	"$D" --preset EF10 $u --speed 0.1 --frequency 2 --u-modulus 2kPa --sweep length=0.1:0.2:3 >d2.csv 2>/dev/null
+	roundtrip "whisker-design sweep output with u_ columns $u" d2.csv
+	"$D" --preset EF10 $u --target-fn 60 --solve length --sweep modulus=10e3:20e3:2 >d3.csv 2>/dev/null
+	roundtrip "whisker-design target output $u" d3.csv
+	"$F" impulse --preset EF10 $u "$DATA/impulse-ef10.csv" >f1.csv 2>/dev/null
+	roundtrip "whisker-fit impulse output $u" f1.csv
+	"$F" scale --preset EF10 $u "$DATA/scale-ef10.csv" >f2.csv 2>/dev/null
+	roundtrip "whisker-fit scale output $u" f2.csv
+done
+# the round trip keeps the numbers: lengths read back give the same fn
+"$D" --preset EF10 --units --sweep length=0.1:0.2:3 >d4.csv 2>/dev/null
+"$D" --preset EF10 d4.csv >d5.csv 2>/dev/null
+is_rel "$(csv_get d5.csv fn 2)" "$(csv_get d4.csv "fn[Hz]" 2)" 1e-9 "fn of a design read back from --units output"
+
+done_testing
