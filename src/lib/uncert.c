@@ -131,6 +131,40 @@ static int outputs(const whisker_design *d, double *y, size_t no)
 	return 1;
 }
 
+/* k1 and b1 given beside the values eq 5 makes them from (a preset's
+ * Table I row: k1 and the modulus, b1 and the viscosity, with the membrane
+ * geometry and n) are used as given, so moving the modulus alone would
+ * leave k1 where it is and an uncertainty on it would go only into the
+ * implied n.  When an input of eq 5 moves (from dsg to d) and k1 (b1)
+ * comes from no more specific a source than that input, k1 (b1) moves
+ * with it as eq 5 says at the implied n:
+ * k1' = k1 (n'/n) (E'/E) (D'/D)^4 (h/h')   (whisker(7), eq 5).
+ * A k1 given more specifically (an option over a preset's modulus) stays. */
+static void eq5_follow(const whisker_design *dsg, whisker_design *d)
+{
+	static const struct { size_t id; int power; int which; } in[] = {
+		{ WHISKER_P_BOUNDARY_CONSTANT, 1, 3 }, { WHISKER_P_MEMBRANE_DIAMETER, 4, 3 },
+		{ WHISKER_P_MEMBRANE_THICKNESS, -1, 3 }, { WHISKER_P_MODULUS, 1, 1 },
+		{ WHISKER_P_VISCOSITY, 1, 2 }
+	};
+	static const size_t out[2] = { WHISKER_P_K1, WHISKER_P_B1 };
+
+	for (size_t k = 0; k < 2; k++) {
+		double v = whisker_param_value(dsg, out[k]), f = 1;
+		if (!isfinite(v))
+			continue;
+		for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
+			double x0 = whisker_param_value(dsg, in[i].id), x1 = whisker_param_value(d, in[i].id);
+			if (!(in[i].which & (1 << k)) || dsg->src[out[k]] > dsg->src[in[i].id] ||
+			    !isfinite(x0) || !isfinite(x1) || x0 == x1 || x0 == 0)
+				continue;
+			f *= in[i].power == 4 ? pow(x1 / x0, 4) : in[i].power == -1 ? x0 / x1 : x1 / x0;
+		}
+		if (f != 1 && isfinite(f))
+			whisker_param_set(d, out[k], v * f, dsg->src[out[k]]);
+	}
+}
+
 whisker_status whisker_gum(const whisker_design *dsg, const double *u,
                            double step_rel, whisker_prediction *p,
                            double *u_out, unsigned char *unused,
@@ -193,9 +227,11 @@ whisker_status whisker_gum(const whisker_design *dsg, const double *u,
 		}
 		d = *dsg;
 		whisker_param_set(&d, i, x + h, dsg->src[i]);
+		eq5_follow(dsg, &d);
 		okp = outputs(&d, yp, no);
 		d = *dsg;
 		whisker_param_set(&d, i, x - h, dsg->src[i]);
+		eq5_follow(dsg, &d);
 		okm = outputs(&d, ym, no);
 		if (!okp && !okm) {
 			char nm[80], hs[WHISKER_NUMBUF + 32];
@@ -284,6 +320,7 @@ whisker_status whisker_monte_carlo(const whisker_design *dsg, const double *u,
 			if (has_u(u, i))
 				whisker_param_set(&d, i, whisker_param_value(dsg, i) +
 				                  u[i] * whisker_rng_normal(&rng), dsg->src[i]);
+		eq5_follow(dsg, &d);
 		if (!outputs(&d, y, no)) {
 			rej++;
 			continue;

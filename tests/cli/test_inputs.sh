@@ -52,4 +52,22 @@ done
 "$D" --preset EF10 d4.csv >d5.csv 2>/dev/null
 is_rel "$(csv_get d5.csv fn 2)" "$(csv_get d4.csv "fn[Hz]" 2)" 1e-9 "fn of a design read back from --units output"
 
+# --- an uncertainty on a preset's value -----------------------------------
+# EF10: k1 3.6 N m/rad beside E 20 kPa; k1 is proportional to E at the
+# implied n (eq 5), so u_E 2 kPa gives u_k1 = 0.36, and u_n = 0
+"$D" --preset EF10 --u-modulus 2kPa >um.csv 2>/dev/null
+is_rel "$(csv_get um.csv u_k1)" 0.36 1e-6 "--u-modulus on the preset's modulus reaches k1"
+is_rel "$(csv_get um.csv u_n)" 0 0 "and not the implied n"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "u_fn") k = i } NR == 2 { exit !($k > 0) }' um.csv
+ok $? "u_fn > 0 from the preset's modulus"
+"$D" --preset EF10 --u-modulus 2kPa --mc 20000 >umc.csv 2>/dev/null
+is_rel "$(csv_get umc.csv u_k1)" 0.36 0.02 "Monte Carlo: u_k1 from the preset's modulus (2 %, N = 20000)"
+"$D" --preset EF10 --u-viscosity 0.6 >uv.csv 2>/dev/null
+is_rel "$(csv_get uv.csv u_b1)" "$(awk -v b="$(csv_get uv.csv b1)" 'BEGIN { print b / 10 }')" 1e-6 "--u-viscosity reaches the preset's b1 (u_b1 = b1 u_mu/mu, mu = 6 Pa s)"
+printf 'length,u_modulus\n0.17,2e3\n' >urow.csv
+"$D" --preset EF10 urow.csv >urow.out 2>/dev/null
+is_rel "$(csv_get urow.out u_k1)" 0.36 1e-6 "a u_modulus column reaches the preset's k1"
+"$D" --preset EF10 --k1 3.6 --u-modulus 2kPa >uk.csv 2>/dev/null
+is_rel "$(csv_get uk.csv u_k1)" 0 0 "a k1 given by an option stays as given"
+
 done_testing

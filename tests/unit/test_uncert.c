@@ -87,11 +87,21 @@ int main(void)
 	u[par("b1")] = 1.1e-4;
 	whisker_gum(&d, u, 0, &p, uo, NULL, &err);
 	is_rel(uo[zeta] / p.zeta, 0.1, 1e-6, "u_zeta/zeta = u_b1/B");
-	/* viscosity does not act while the preset's b1 rules */
+	/* the preset's b1 is given beside its viscosity: b1 follows the
+	 * viscosity by eq 5 at the n it implies, u_b1/b1 = u_mu/mu */
 	memset(u, 0, sizeof u);
 	u[par("viscosity")] = 0.6;
 	whisker_gum(&d, u, 0, &p, uo, unused, &err);
-	ok(unused[par("viscosity")], "u-viscosity flagged unused while b1 is given");
+	ok(!unused[par("viscosity")], "u-viscosity acts on the preset's b1");
+	is_rel(uo[out("b1")] / p.b1, 0.6 / whisker_param_value(&d, par("viscosity")), 1e-6,
+	       "u_b1/b1 = u_mu/mu for the preset's viscosity");
+	/* a b1 given by an option stays: the viscosity does not act */
+	{
+		whisker_design dg = d;
+		whisker_param_set(&dg, par("b1"), p.b1, WHISKER_SRC_USER);
+		whisker_gum(&dg, u, 0, &p, uo, unused, &err);
+		ok(unused[par("viscosity")], "u-viscosity flagged unused while an option gives b1");
+	}
 	/* a parameter without a value */
 	memset(u, 0, sizeof u);
 	u[par("resolution")] = 1e-3;
