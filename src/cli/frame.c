@@ -150,7 +150,7 @@ static void help_table(FILE *f, const cli_opt *t)
 
 /* The design parameters: --preset, --medium and the vocabulary, with
  * their units and defaults. */
-static void help_params(FILE *f)
+static void help_params(const cli_program *p, FILE *f)
 {
 	whisker_design d;
 	char num[WHISKER_NUMBUF], help[300];
@@ -161,10 +161,14 @@ static void help_params(FILE *f)
 		{ "medium", 0, CLI_ARG_REQ, "M", NULL, "water (default) or air (no added mass)", NULL },
 	};
 
+	cli_opt med = pm[1];
+
+	if (p->medium_help)
+		med.help = p->medium_help;
 	whisker_design_defaults(&d);
 	fputs("\nDesign parameters (a number in SI, or with a unit: 170mm, 3psi, 12Hz, 15deg):\n", f);
 	help_row(f, &pm[0]);
-	help_row(f, &pm[1]);
+	help_row(f, &med);
 	for (size_t id = 0; id < whisker_param_count(); id++) {
 		const whisker_param_info *pi = whisker_param_get(id);
 		double v = whisker_param_value(&d, id);
@@ -183,7 +187,7 @@ void cli_help(const cli_program *p, FILE *f)
 {
 	fputs(p->usage, f);
 	if (p->flags & CLI_DESIGN)
-		help_params(f);
+		help_params(p, f);
 	if (p->opts)
 		help_table(f, p->opts);
 	if (p->flags & CLI_SWEEP)

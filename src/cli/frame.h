@@ -57,6 +57,9 @@ typedef struct cli_program {
 	void (*help_tail)(FILE *f);
 	const char *exit_status; /* extra exit codes line, or NULL          */
 	const char *see_also;    /* "whisker-sim(1), whisker(7)"               */
+	/* --help text of --medium when the program's use of it differs from
+	 * "water (default) or air"; NULL: that text */
+	const char *medium_help;
 } cli_program;
 
 /* Parse argv into c (files, subcommand, common options) and the program's

@@ -115,6 +115,10 @@ static const cli_program program = {
 	.help_tail = help_tail,
 	.exit_status = "69 gnuplot (--plot) not found, 70 gnuplot failed",
 	.see_also = "whisker-fit(1)",
+	/* a ring-down in air has no added mass: J (so B, b1, K_dyn) depends on
+	 * the fluid, which the fit cannot tell; W12 says when it is assumed */
+	.medium_help = "fluid of the ring-down: water or air (no added mass);\n"
+	               "not given: J assumes water, with W12 (give it, or --inertia)",
 };
 
 static int parse_options(int argc, char **argv, options *o)

@@ -70,4 +70,20 @@ is_rel "$(csv_get urow.out u_k1)" 0.36 1e-6 "a u_modulus column reaches the pres
 "$D" --preset EF10 --k1 3.6 --u-modulus 2kPa >uk.csv 2>/dev/null
 is_rel "$(csv_get uk.csv u_k1)" 0 0 "a k1 given by an option stays as given"
 
+# --- whisker-fit: --help and W12 agree on the medium ---------------------
+"$F" --help >fh.txt
+grep -A1 -e '--medium M' fh.txt | grep -q W12
+ok $? "whisker-fit --help: --medium not given means W12"
+if grep -e '--medium M' fh.txt | grep -q '(default)'; then ok 1 "whisker-fit --help does not call water a silent default"; else ok 0 "whisker-fit --help does not call water a silent default"; fi
+"$F" impulse --preset EF10 "$DATA/impulse-ef10.csv" >w0.csv 2>w0.err
+grep -q 'W12' w0.err; ok $? "no --medium: W12 on standard error"
+"$F" impulse --preset EF10 --medium water "$DATA/impulse-ef10.csv" >w1.csv 2>w1.err
+if grep -q 'W12' w1.err; then ok 1 "--medium water: no W12"; else ok 0 "--medium water: no W12"; fi
+is_rel "$(csv_get w0.csv J)" "$(csv_get w1.csv J)" 1e-12 "no --medium: J is water's"
+"$F" impulse --preset EF10 --medium air "$DATA/impulse-ef10-air.csv" >w2.csv 2>/dev/null
+awk -v a="$(csv_get w2.csv J)" -v w="$(csv_get w1.csv J)" 'BEGIN { exit !(a < w) }'
+ok $? "--medium air: J without added mass is smaller"
+"$WHISKER_BIN/whisker-design" --help | grep -e '--medium M' | grep -q 'water (default)'
+ok $? "whisker-design --help keeps water as the default"
+
 done_testing
