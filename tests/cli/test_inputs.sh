@@ -86,4 +86,26 @@ ok $? "--medium air: J without added mass is smaller"
 "$WHISKER_BIN/whisker-design" --help | grep -e '--medium M' | grep -q 'water (default)'
 ok $? "whisker-design --help keeps water as the default"
 
+# --- u_ means only "standard uncertainty of" ------------------------------
+# every output column a program's --help lists ("  name  help" rows after an
+# "Output columns" heading, or a "heading: a, b, c" list): a name starting
+# u_ is an uncertainty (its help says so, or u_X with X in the same list)
+for prog in "$WHISKER_BIN"/whisker-*; do
+	case $prog in */whisker-gen) continue ;; esac
+	"$prog" --help >h.txt 2>/dev/null
+	bad=$(awk '
+		/^Output columns/ { inside = 1; n = 0; delete seen
+			if (index($0, ": ") > 0) { list = substr($0, index($0, ": ") + 2); k = split(list, a, /, */)
+				for (i = 1; i <= k; i++) seen[a[i]] = 1
+				for (i = 1; i <= k; i++) if (a[i] ~ /^u_/ && !((substr(a[i], 3)) in seen)) print a[i] }
+			next }
+		/^[^ ]/ { inside = 0 }
+		inside && /^  [^ ]/ { name = $1; if (name ~ /^u_/ && name != "u_..." && $0 !~ /uncertainty/) print name }
+	' h.txt | tr '\n' ' ')
+	is_eq "$bad" "" "$(basename "$prog") --help: every u_ column is an uncertainty"
+done
+"$D" --preset EF10 --speed 1 --u-modulus 2kPa 2>/dev/null | head -1 | tr ',' '\n' >cols.txt
+grep -q '^U_viv_cf$' cols.txt && grep -q '^u_U_viv_il$' cols.txt
+ok $? "the lock-in speeds are U_viv_cf, U_viv_il; their uncertainties u_U_viv_*"
+
 done_testing
