@@ -108,4 +108,21 @@ done
 grep -q '^U_viv_cf$' cols.txt && grep -q '^u_U_viv_il$' cols.txt
 ok $? "the lock-in speeds are U_viv_cf, U_viv_il; their uncertainties u_U_viv_*"
 
+# --- round sweep grids print round ------------------------------------------
+"$D" --preset EF10 --sweep length=0.1:0.2:3 --columns length 2>/dev/null >sw.csv
+is_eq "$(tr '\n' ' ' <sw.csv)" "length 0.1 0.15 0.2 " "--sweep length=0.1:0.2:3 prints 0.15"
+"$D" --preset EF10 --sweep length=0.1:0.3:11 --columns length 2>/dev/null >sw2.csv
+is_eq "$(tail -n +2 sw2.csv | tr '\n' ' ')" "0.1 0.12 0.14 0.16 0.18 0.2 0.22 0.24 0.26 0.28 0.3 " "0.1:0.3:11 prints 0.12, 0.14, ..."
+"$D" --preset EF10 --sweep speed=-1:1:5 --columns speed 2>/dev/null >sw3.csv
+is_eq "$(tail -n +2 sw3.csv | tr '\n' ' ')" "-1 -0.5 0 0.5 1 " "a grid through zero is symmetric"
+# a grid with no round points keeps its values: a + (b - a) i/(n - 1) to 4e-16
+"$D" --preset EF10 --sweep modulus=10e3:20e3:7 --columns modulus 2>/dev/null >sw4.csv
+bad=$(awk -F, 'NR > 1 { i = NR - 2; w = 10e3 + 10e3 * i / 6; d = $1 - w; if (d < 0) d = -d; if (d > 4e-16 * w) print i ": " $1 " vs " w }' sw4.csv)
+is_eq "$bad" "" "10e3:20e3:7: every point within 4e-16 of the exact grid"
+is_eq "$(sed -n 2p sw4.csv),$(sed -n 8p sw4.csv)" "10000,20000" "exact end points"
+# sharded and threaded sweeps give the same points
+"$D" --preset EF10 --sweep length=0.1:0.2:7 --columns length --shard 2/2 2>/dev/null >sh2.csv
+"$D" --preset EF10 --sweep length=0.1:0.2:7 --columns length --jobs 3 2>/dev/null >j3.csv
+is_eq "$(tail -n +5 j3.csv | tr '\n' ' ')" "$(tr '\n' ' ' <sh2.csv)" "a shard has the same grid points as the whole"
+
 done_testing
