@@ -546,12 +546,13 @@ int main(int argc, char **argv)
 	if ((st = cli_apply_design(c, &o.dsg, NULL, &err)) || (st = whisker_predict(&o.dsg, &p, &err)) ||
 	    (st = whisker_sim_model_design(&o.dsg, &o.m, &err)))
 		return cli_fail(c, st, &err);
+	/* a bad record is the one message, not the last after the warnings */
+	if (!(o.fr[2] > 0 || o.peak) && o.rec_path && (st = read_record(&o, &err)))
+		return cli_fail(c, st, &err);
 	if ((rc = cli_check_warnings(c, &p.warn, NULL)))
 		return rc;
 	if (o.fr[2] > 0 || o.peak)
 		return freq_response(&o);
-	if (o.rec_path && (st = read_record(&o, &err)))
-		return cli_fail(c, st, &err);
 	/* the run's checks and size before the first byte: no absurd runs */
 	if ((st = whisker_sim_plan(&o.m, &o.f, &o.so, &rows, &ss, &err)))
 		return cli_fail(c, is_record_kind(o.f.kind) && st == WHISKER_EDATA ? whisker_log_locate(&o.log, st, &err) : st, &err);

@@ -164,6 +164,9 @@ expect_fail 64 "closed form" "--check on a record" -- "$S" --preset EF10 $q --fl
 rc=$?
 [ "$rc" -eq 1 ] && [ ! -e fail.csv ] && grep -q 'CVODE CVode failed at t = .*CV_TOO_MUCH_ACC' cv.err
 ok $? "CVODE cannot finish: exit 1 with its reason and the time, no -o file ($(cat cv.err))"
+"$S" --preset EF10 --flow no-such-record.csv >nr.out 2>nr.err; rc=$?
+[ "$rc" -eq 66 ] && [ "$(wc -l <nr.err)" -eq 1 ] && [ ! -s nr.out ]
+ok $? "a missing record is the only line on standard error, before any model warning (exit $rc)"
 "$S" --preset EF10 $q --contact --max-angle 10 --freq-response 10:200:3 --jobs 2 --rtol 1e-16 --atol 1e-30 -o frfail.csv 2>cv.err
 rc=$?
 [ "$rc" -eq 1 ] && [ ! -e frfail.csv ] && grep -q 'CV_TOO_MUCH_ACC' cv.err
