@@ -251,6 +251,13 @@ typedef struct {
 	const char *const *names;  /* WHISKER_COL_ENUM: the value names       */
 } whisker_column;
 
+/* A table row for a double field of struct type, and one whose cell is
+ * empty unless the int field flag is nonzero. */
+#define WHISKER_COLUMN_NUM(name, unit, help, type, field) \
+	{ name, unit, help, WHISKER_COL_NUM, offsetof(type, field), 0, NULL }
+#define WHISKER_COLUMN_NUM_IF(name, unit, help, type, field, flag) \
+	{ name, unit, help, WHISKER_COL_NUM, offsetof(type, field), 1 + offsetof(type, flag), NULL }
+
 /* Write the cell of column c for the struct at rec. */
 void whisker_writer_column(whisker_writer *w, const whisker_column *c,
                            const void *rec);

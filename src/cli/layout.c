@@ -36,17 +36,12 @@ static cli_outcol *grow(cli_layout *L)
 	return &L->cols[L->n++];
 }
 
-static whisker_status nomem(void)
-{
-	return WHISKER_ENOMEM;
-}
-
 whisker_status cli_layout_add(cli_layout *L, const whisker_column *t, size_t n, int slot)
 {
 	for (size_t i = 0; i < n; i++) {
 		cli_outcol *o = grow(L);
 		if (!o)
-			return nomem();
+			return WHISKER_ENOMEM;
 		o->col = t[i];
 		o->slot = slot;
 	}
@@ -59,7 +54,7 @@ whisker_status cli_layout_add1(cli_layout *L, const char *name, const char *unit
 {
 	cli_outcol *o = grow(L);
 	if (!o)
-		return nomem();
+		return WHISKER_ENOMEM;
 	snprintf(o->name, sizeof o->name, "%s", name);
 	o->col = (whisker_column){ NULL, unit, help, kind, offset, 0, NULL };
 	o->slot = slot;
@@ -71,7 +66,7 @@ whisker_status cli_layout_add_input(cli_layout *L, const whisker_csv *csv)
 	for (size_t f = 0; f < whisker_csv_ncols(csv); f++) {
 		cli_outcol *o = grow(L);
 		if (!o)
-			return nomem();
+			return WHISKER_ENOMEM;
 		/* the raw header cell, unit and all, is echoed as it came */
 		snprintf(o->name, sizeof o->name, "%s", whisker_csv_colraw(csv, f));
 		snprintf(o->key, sizeof o->key, "%s", whisker_csv_colname(csv, f));

@@ -264,8 +264,9 @@ int cli_run_sweep(cli *c, cli_layout *L, cli_row_fn row, void *ctx, const char *
 		}
 		total *= c->sw[i].count;
 	}
-	if (c->strict || c->warn_mode == CLI_WARN_FULL)
-		jobs = c->strict ? jobs : 1;
+	/* --warnings full prints each row's warnings in row order: one thread */
+	if (c->warn_mode == CLI_WARN_FULL && !c->strict)
+		jobs = 1;
 	shard_range(total, c->shard_k, c->shard_n, &lo, &hi);
 	whisker_error_clear(&err);
 	if ((lo = preflight(c, row, ctx, &err)) != 0) {

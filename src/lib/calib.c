@@ -1313,7 +1313,7 @@ void whisker_lowpass_response(const whisker_lowpass *lp, double f,
 /* ------------------------------------------------------------------ */
 
 #define CF(f) offsetof(whisker_calibration, f)
-#define NUMC(name, unit, help, f) { name, unit, help, WHISKER_COL_NUM, CF(f), 0, NULL }
+#define NUMC(name, unit, help, f) WHISKER_COLUMN_NUM(name, unit, help, whisker_calibration, f)
 #define BENCH_COLUMNS \
 	NUMC("C", "V/m", "calibration constant of v = v0 + C l theta (bench)", C), \
 	NUMC("u_C", "V/m", "standard uncertainty of C", u_C), \

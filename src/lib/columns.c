@@ -80,10 +80,8 @@ void whisker_column_header(const whisker_column *c, int units, char *buf,
 		*n = sizeof tab / sizeof tab[0]; \
 		return tab; \
 	}
-#define NUM(name, unit, help, type, field) \
-	{ name, unit, help, WHISKER_COL_NUM, offsetof(type, field), 0, NULL }
-#define NUM_IF(name, unit, help, type, field, flag) \
-	{ name, unit, help, WHISKER_COL_NUM, offsetof(type, field), 1 + offsetof(type, flag), NULL }
+#define NUM WHISKER_COLUMN_NUM
+#define NUM_IF WHISKER_COLUMN_NUM_IF
 
 /* ------------------------------------------------------------------ */
 /* Ring-down fit                                                       */

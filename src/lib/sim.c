@@ -1360,8 +1360,7 @@ whisker_status whisker_sim_peak(const whisker_sim_model *m,
 /* ------------------------------------------------------------------ */
 /* Output columns                                                      */
 
-#define S(name, unit, help, field) \
-	{ name, unit, help, WHISKER_COL_NUM, offsetof(whisker_sim_sample, field), 0, NULL }
+#define S(name, unit, help, field) WHISKER_COLUMN_NUM(name, unit, help, whisker_sim_sample, field)
 static const whisker_column sample_cols[] = {
 	S("t", "s", "time", t),
 	S("F", "N", "applied force (the drag for a flow record)", F),
@@ -1375,8 +1374,7 @@ static const whisker_column sample_cols[] = {
 };
 #undef S
 
-#define P(name, unit, help, field) \
-	{ name, unit, help, WHISKER_COL_NUM, offsetof(whisker_freq_point, field), 0, NULL }
+#define P(name, unit, help, field) WHISKER_COLUMN_NUM(name, unit, help, whisker_freq_point, field)
 static const whisker_column freq_cols[] = {
 	P("f", "Hz", "forcing frequency", f),
 	P("theta_amp", "rad", "steady amplitude of theta", theta_amp),
