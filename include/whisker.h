@@ -881,7 +881,9 @@ typedef struct {
 	int has_branches;      /* both branches have >= 3 points              */
 	double K, u_K;         /* the reported K (pooled, opts.intercept)      */
 	double k1, u_k1;       /* K - k2 l^2                                   */
-	double T0, u_T0, t_T0; /* intercept and its t statistic (pooled)       */
+	double T0, u_T0, t_T0; /* intercept and its t statistic (pooled); with
+	                        * opts.intercept 0: T0 = 0, u_T0 = t_T0 = NAN */
+	double K_load, u_K_load, K_unload, u_K_unload; /* branch K of the model fitted */
 	double r2, lin_pct, hyst_pct; /* R^2, linearity and hysteresis, % FS */
 	double fs_torque;      /* full scale: max |T|                          */
 	double angle_min, angle_max;

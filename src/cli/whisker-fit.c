@@ -30,7 +30,7 @@ static const cli_opt prog_opts[] = {
 	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness", NULL },
 	{ "u-inertia", OPT_UJ, CLI_ARG_REQ, "U", "kg m2", "standard uncertainty of --inertia", NULL },
 	{ "no-drift", OPT_NODRIFT, CLI_ARG_NONE, NULL, NULL, "do not fit a linear drift", NULL },
-	{ "no-intercept", OPT_NOINT, CLI_ARG_NONE, NULL, NULL, "scale: report K of T = K theta (default T = K theta + T0)", NULL },
+	{ "no-intercept", OPT_NOINT, CLI_ARG_NONE, NULL, NULL, "scale: fit T = K theta through the origin (default T = K theta + T0); refused when T0 is significant", NULL },
 	{ "signal", OPT_SIGNAL, CLI_ARG_REQ, "COL", NULL, "ring-down signal column (default theta, x or v)", NULL },
 	{ "angle-column", OPT_ANGLE, CLI_ARG_REQ, "COL", NULL, "scale angle column (default angle)", NULL },
 	{ "scale", OPT_SCALEF, CLI_ARG_REQ, "FILE", NULL, "the scale log of `module'", NULL },

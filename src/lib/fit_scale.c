@@ -9,6 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* |T0| below this fraction of the full-scale torque is rounding */
+#define SCALE_T0_ROUNDING 1e-9
+
 void whisker_scale_defaults(whisker_scale_opts *o)
 {
 	memset(o, 0, sizeof *o);
@@ -98,9 +101,13 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 		o = &od;
 	}
 	memset(r, 0, sizeof *r);
+	/* 3 rows: 2 for the line T = K theta + T0 and one more for the
+	 * residual variance behind u_K and the test of T0 (through the origin:
+	 * 1 for K, 1 for u_K and 1 for the test that T0 is not needed) */
 	if (n < 3)
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
-		                    "scale log has %zu row%s; at least 3 are needed",
+		                    "scale log has %zu row%s; at least 3 are needed "
+		                    "(the line, its uncertainty and the test of the intercept)",
 		                    n, n == 1 ? "" : "s");
 	double fs = 0, amin = INFINITY, amax = -INFINITY;
 	for (size_t i = 0; i < n; i++) {
@@ -138,15 +145,35 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 	r->has_branches = r->load.n >= 3 && r->unload.n >= 3 &&
 	                  isfinite(r->load.K) && isfinite(r->unload.K);
 	const whisker_line_fit *p = &r->pooled;
-	if (o->intercept && !isfinite(p->K)) {
+	if (!isfinite(p->K)) {
 		free(sel);
 		return whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
 		                    "too few distinct angles to fit T = K theta + T0");
 	}
+	/* The intercept is significant when |T0/u_T0| > t_signif and T0 is
+	 * above rounding (1e-9 of full scale: exact synthetic data give a t
+	 * of rounding over rounding). */
+	int t0_signif = isfinite(p->t_T0) && fabs(p->t_T0) > o->t_signif &&
+	                fabs(p->T0) > SCALE_T0_ROUNDING * fs;
+	if (!o->intercept && t0_signif) {
+		free(sel);
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "T = K theta through the origin does not fit: the line with "
+		                    "an intercept has T0 = %.4g N m, t = %.3g (|t| > %g); "
+		                    "fit T = K theta + T0 instead", p->T0, p->t_T0, o->t_signif);
+	}
+	/* every column follows the model fitted: through the origin, T0 is
+	 * 0 by construction and has no uncertainty or t statistic */
 	r->K = o->intercept ? p->K : p->K0;
 	r->u_K = o->intercept ? p->u_K : p->u_K0;
-	r->T0 = p->T0; r->u_T0 = p->u_T0; r->t_T0 = p->t_T0;
+	r->T0 = o->intercept ? p->T0 : 0;
+	r->u_T0 = o->intercept ? p->u_T0 : NAN;
+	r->t_T0 = o->intercept ? p->t_T0 : NAN;
 	r->r2 = o->intercept ? p->r2 : p->r2_0;
+	r->K_load = o->intercept ? r->load.K : r->load.K0;
+	r->u_K_load = o->intercept ? r->load.u_K : r->load.u_K0;
+	r->K_unload = o->intercept ? r->unload.K : r->unload.K0;
+	r->u_K_unload = o->intercept ? r->unload.u_K : r->unload.u_K0;
 	r->lin_pct = p->lin_pct;
 	r->fs_torque = fs;
 	r->angle_min = amin;
@@ -170,8 +197,9 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 			hi = fmin(hi, mx);
 		}
 		if (hi >= lo) {
-			double g1 = (r->unload.K - r->load.K) * lo + r->unload.T0 - r->load.T0;
-			double g2 = (r->unload.K - r->load.K) * hi + r->unload.T0 - r->load.T0;
+			double dT0 = o->intercept ? r->unload.T0 - r->load.T0 : 0;
+			double g1 = (r->K_unload - r->K_load) * lo + dT0;
+			double g2 = (r->K_unload - r->K_load) * hi + dT0;
 			r->hyst_pct = 100 * fmax(fabs(g1), fabs(g2)) / fs;
 		}
 	}
@@ -192,7 +220,7 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 		ADDW("%sR^2 = %.4f < 0.99", k ? "; " : "", r->r2);
 	if (r->hyst_pct > 5)
 		ADDW("%shysteresis %.3g %% of full scale > 5 %%", k ? "; " : "", r->hyst_pct);
-	if (isfinite(r->t_T0) && fabs(r->t_T0) > o->t_signif)
+	if (o->intercept && t0_signif)
 		ADDW("%ssignificant intercept T0 = %.4g N m (t = %.3g)", k ? "; " : "", r->T0, r->t_T0);
 #undef ADDW
 	if (k)

@@ -1,0 +1,75 @@
+#!/bin/sh
+# whisker-fit scale on few points and with --no-intercept: every column
+# follows the model fitted, checked against the closed-form OLS sums
+# computed here in awk; a through-origin fit that the intercept test
+# rejects, and logs too short for a line plus its uncertainty, are refused.
+. "$WHISKER_TOP/tests/cli/lib.sh"
+F="$WHISKER_BIN/whisker-fit"
+cd "$T" || exit 1
+
+# ols FILE MODE: K u_K T0 u_T0 (- through the origin) r2 of the rows of a deg,N m log (MODE 0:
+# through the origin, 1: with intercept), from the textbook sums
+ols() {
+	awk -F, -v mode="$2" 'NR > 1 { x[++m] = $1 * atan2(0, -1) / 180; y[m] = $2 }
+	END {
+		for (i = 1; i <= m; i++) { sx += x[i]; sy += y[i]; sxx0 += x[i] * x[i]; sxy0 += x[i] * y[i] }
+		xm = sx / m; ym = sy / m
+		for (i = 1; i <= m; i++) { sxx += (x[i] - xm)^2; sxy += (x[i] - xm) * (y[i] - ym); syy += (y[i] - ym)^2 }
+		if (mode == 0) { K = sxy0 / sxx0; T0 = 0 } else { K = sxy / sxx; T0 = ym - K * xm }
+		for (i = 1; i <= m; i++) ssr += (y[i] - K * x[i] - T0)^2
+		if (mode == 0) { uK = sqrt(ssr / (m - 1) / sxx0); uT0 = "-" }
+		else { s2 = ssr / (m - 2); uK = sqrt(s2 / sxx); uT0 = sprintf("%.17g", sqrt(s2 * (1 / m + xm * xm / sxx))) }
+		printf "%.17g %.17g %.17g %s %.17g\n", K, uK, T0, uT0, 1 - ssr / syy }' "$1"
+}
+
+printf 'angle[deg],torque[N m]\n1,0.001\n2,0.002\n3,0.0031\n' >three.csv
+"$F" scale --no-intercept three.csv >o.csv 2>e; rc=$?
+ok $rc "--no-intercept on 3 points that go through the origin: exit 0"
+set -- $(ols three.csv 0)
+is_rel "$(csv_get o.csv K)" "$1" 1e-12 "through-origin K = sum(theta T)/sum(theta^2)"
+is_rel "$(csv_get o.csv u_K)" "$2" 1e-12 "through-origin u_K with N - 1 degrees of freedom"
+is_eq "$(csv_get o.csv T0)" 0 "T0 = 0 by construction"
+is_eq "$(csv_get o.csv u_T0)" "" "u_T0 empty: T0 is not estimated"
+is_eq "$(csv_get o.csv t_T0)" "" "t_T0 empty"
+is_rel "$(csv_get o.csv r2)" "$5" 1e-12 "r2 = 1 - SSR/Syy of the through-origin residuals"
+# the same log with the intercept: every column from the line with T0
+"$F" scale three.csv >w.csv 2>/dev/null; ok $? "3 points with the intercept: exit 0"
+set -- $(ols three.csv 1)
+is_rel "$(csv_get w.csv K)" "$1" 1e-12 "3 points: OLS slope"
+is_rel "$(csv_get w.csv u_K)" "$2" 1e-9 "3 points: u_K with 1 degree of freedom"
+is_rel "$(csv_get w.csv T0)" "$3" 1e-9 "3 points: T0"
+is_rel "$(csv_get w.csv u_T0)" "$4" 1e-9 "3 points: u_T0"
+is_rel "$(csv_get w.csv r2)" "$5" 1e-12 "3 points: r2"
+
+# an offset the origin line cannot absorb: refused with the reason
+printf 'angle[deg],torque[N m]\n1,0.011\n2,0.012\n3,0.0131\n4,0.014\n' >offset.csv
+expect_fail 1 "through the origin does not fit" "--no-intercept with a significant intercept: exit 1" -- "$F" scale --no-intercept offset.csv
+grep -q 'T0 = 0.01 N m, t = ' "$T/err"; ok $? "the refusal names T0 and its t statistic"
+"$F" scale offset.csv >wo.csv 2>we; ok $? "the same log with the intercept: exit 0"
+grep -q 'W10.*significant intercept' we; ok $? "... with W10 naming the intercept"
+# too few rows for the line and its uncertainty, in both models
+printf 'angle[deg],torque[N m]\n1,0.001\n2,0.002\n' >two.csv
+expect_fail 65 "at least 3 are needed" "2 points with the intercept: exit 65" -- "$F" scale two.csv
+expect_fail 65 "at least 3 are needed" "2 points through the origin: exit 65" -- "$F" scale --no-intercept two.csv
+# exact data: T0 and u_T0 are rounding; no intercept warning, no refusal
+printf 'angle[rad],torque[N m]\n0.01,0.036\n0.02,0.072\n0.03,0.108\n0.04,0.144\n' >exact.csv
+"$F" scale --no-intercept exact.csv >x.csv 2>xe; ok $? "exact through-origin data, --no-intercept: exit 0"
+is_rel "$(csv_get x.csv K)" 3.6 1e-12 "exact data: K = 3.6"
+"$F" scale exact.csv >x1.csv 2>xe1; ok $? "exact data with the intercept: exit 0"
+! grep -q 'intercept' xe1; ok $? "exact data: rounding is not a significant intercept"
+
+# branches follow the model too: loading 1..5 deg, unloading 5..1 deg
+{
+	echo 'angle[deg],torque[N m],phase'
+	for a in 1 2 3 4 5; do awk -v a="$a" 'BEGIN { printf "%s,%.6f,load\n", a, a * 0.001 + (a % 2) * 2e-6 }'; done
+	for a in 5 4 3 2 1; do awk -v a="$a" 'BEGIN { printf "%s,%.6f,unload\n", a, a * 0.00102 + (a % 2) * 2e-6 }'; done
+} >br.csv
+"$F" scale --no-intercept br.csv >b.csv 2>/dev/null; ok $? "branches with --no-intercept: exit 0"
+grep ',load$' br.csv | sed '1i h' >load.csv
+grep ',unload$' br.csv | sed '1i h' >unload.csv
+set -- $(ols load.csv 0); is_rel "$(csv_get b.csv K_load)" "$1" 1e-12 "K_load through the origin"
+is_rel "$(csv_get b.csv u_K_load)" "$2" 1e-9 "u_K_load through the origin"
+set -- $(ols unload.csv 0); is_rel "$(csv_get b.csv K_unload)" "$1" 1e-12 "K_unload through the origin"
+"$F" scale br.csv >b1.csv 2>/dev/null
+set -- $(ols load.csv 1); is_rel "$(csv_get b1.csv K_load)" "$1" 1e-12 "K_load with the intercept"
+done_testing
