@@ -396,6 +396,8 @@ typedef struct {
 	                                     * takes NAME's column unit: its
 	                                     * factor to SI (1 otherwise)    */
 	long preset_col, medium_col;
+	long solved_col, solved_value_col; /* an inversion's output read back:
+	                        * the solved parameter takes solved_value  */
 	size_t known;           /* parameter, preset and medium columns found */
 	int has_u;
 	whisker_design base;    /* a row's design without a preset cell       */
@@ -416,6 +418,11 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
                                       whisker_design *d, double *u,
                                       whisker_error *err);
+/* What a header cell that is a computed column's name but a user may mean
+ * as an input stands for (exact case): the column that sets it, as text
+ * ("boundary_constant" for n, "inertia" for J, "k1 (K = k1 + k2 l^2)" for
+ * K); NULL when the name means nothing as an input. */
+const char *whisker_design_input_meaning(const char *name);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (whisker(7), EQUATIONS and WARNINGS)                   */

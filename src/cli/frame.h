@@ -113,6 +113,9 @@ typedef struct {
 	char where[300];        /* file:line of the first such row        */
 	char in[64];            /* its input text                         */
 	double out;             /* and the computed value                 */
+	const char *means;      /* what the name means as an input (the
+	                         * column that sets it), NULL: nothing; a
+	                         * differing value is then refused        */
 } cli_shadow;
 
 typedef struct cli_layout {
@@ -140,7 +143,8 @@ whisker_status cli_layout_add_input(cli_layout *L, const whisker_csv *csv);
 /* After the computed columns are added: hide every input column whose
  * name (without unit) is that of a computed column, so that no header
  * has a name twice; the computed value is written, the input one checked
- * against it by cli_layout_write (cli_layout_shadows reports). */
+ * against it by cli_layout_write (cli_layout_shadows reports; a name that
+ * means an input, such as n or J, and differs is refused by the batch). */
 whisker_status cli_layout_hide_inputs(cli_layout *L);
 /* Declare the computed columns' units on the hidden input columns of
  * csv (each batch file), so that their values compare in SI; a header

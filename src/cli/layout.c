@@ -225,6 +225,7 @@ whisker_status cli_layout_hide_inputs(cli_layout *L)
 			memset(&p[L->nshadow], 0, sizeof *p);
 			p[L->nshadow].col = j;
 			p[L->nshadow].incol = i;
+			p[L->nshadow].means = whisker_design_input_meaning(colkey(in));
 			p[L->nshadow++].field = in->field;
 		}
 	}
@@ -275,6 +276,11 @@ static double text_rounding(const char *s, size_t len, double *absol)
 	return x > 0 ? *absol / x : 0;
 }
 
+/* A name that means an input (n, J, K, B) matches its computed column
+ * within the rounding of its text but 0.5 % at most (the output of
+ * --precision 3 or more reads back) */
+#define SHADOW_INPUT_RTOL 5e-3
+
 /* The input value of shadow s against the computed one; marks s fresh. */
 static void check_shadow(const cli_layout *L, cli_shadow *s, const void *const *recs)
 {
@@ -290,6 +296,11 @@ static void check_shadow(const cli_layout *L, cli_shadow *s, const void *const *
 	tol = text_rounding(text, len, &absol);
 	if (tol < 1e-9)
 		tol = 1e-9; /* the computation's own rounding */
+	if (s->means && tol > SHADOW_INPUT_RTOL) {
+		/* "J = 1e-6" is a value meant, not 9.7e-7 rounded to one digit */
+		tol = SHADOW_INPUT_RTOL;
+		absol = fmin(absol, SHADOW_INPUT_RTOL * fabs(in));
+	}
 	if (isfinite(out) && (in == 0 ? fabs(out) <= absol :
 	    fabs(in - out) <= tol * fmax(fabs(in), fabs(out))))
 		return;

@@ -572,6 +572,19 @@ static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void
 		}
 		for (size_t k = 0; k < L->nshadow; k++) {
 			cli_shadow *sh = &L->shadow[k];
+			if (sh->fresh && sh->means) {
+				/* n = 1.2 in a design file means the boundary constant:
+				 * writing another n would be a silent wrong number */
+				const char *cn = L->cols[sh->col].name[0] ? L->cols[sh->col].name : L->cols[sh->col].col.name;
+				whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+				             L->cols[sh->incol].name,
+				             "%s differs from the computed %s = %.10g: a column %s writes is read "
+				             "back only as a check; use %s to set %s, or drop the column",
+				             sh->in, cn, sh->out, c->prog, sh->means, cn);
+				whisker_csv_close(csv);
+				*rc = cli_fail(c, WHISKER_EDATA, err);
+				return WHISKER_OK;
+			}
 			if (sh->fresh && c->strict) {
 				whisker_fail(err, WHISKER_ENOSOLUTION, whisker_csv_path(csv), whisker_csv_line(csv),
 				             L->cols[sh->incol].name, "--strict: the input value %s differs from the computed %s = %.10g",

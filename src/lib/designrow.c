@@ -134,6 +134,21 @@ static const char *const symbols[][2] = {
 	{ "F0", "force_amplitude" },
 };
 
+const char *whisker_design_input_meaning(const char *name)
+{
+	/* the totals of eq 1, set through their membrane parts */
+	static const char *const totals[][2] = {
+		{ "K", "k1 (K = k1 + k2 l^2)" }, { "B", "b1 (B = b1 + b2 l^2)" },
+	};
+	for (size_t i = 0; i < sizeof totals / sizeof totals[0]; i++)
+		if (!strcmp(name, totals[i][0]))
+			return totals[i][1];
+	for (size_t i = 0; i < sizeof symbols / sizeof symbols[0]; i++)
+		if (!strcmp(name, symbols[i][0]))
+			return symbols[i][1];
+	return NULL;
+}
+
 /* The vocabulary name (batch spelling) nearest to name, and its distance. */
 static const char *nearest_name(const char *name, size_t *dist)
 {
@@ -203,6 +218,7 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 	whisker_status st;
 
 	m->preset_col = m->medium_col = -1;
+	m->solved_col = m->solved_value_col = -1;
 	m->known = 0;
 	m->has_u = 0;
 	m->row_preset[0] = '\0';
@@ -237,6 +253,10 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 		} else if (!strcasecmp(name, "medium")) {
 			m->medium_col = (long)col;
 			m->known++;
+		} else if (!strcasecmp(name, "solved")) {
+			m->solved_col = (long)col;
+		} else if (!strcasecmp(name, "solved_value")) {
+			m->solved_value_col = (long)col;
 		} else if ((st = check_unknown(csv, col, err))) {
 			return st;
 		}
@@ -314,6 +334,30 @@ whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
 				                    whisker_csv_colraw(csv, (size_t)m->u_col[id]),
 				                    "an uncertainty must not be negative");
 		}
+	}
+	if (m->solved_col >= 0 && m->solved_value_col >= 0 &&
+	    *whisker_csv_field(csv, (size_t)m->solved_col) &&
+	    whisker_csv_field_len(csv, (size_t)m->solved_value_col)) {
+		/* a row of an inversion's output: its design has the solved
+		 * value (the parameter's own column echoes the start) */
+		static const long pid[] = { [WHISKER_SOLVE_MODULUS] = WHISKER_P_MODULUS,
+		                            [WHISKER_SOLVE_LENGTH] = WHISKER_P_LENGTH,
+		                            [WHISKER_SOLVE_THICKNESS] = WHISKER_P_MEMBRANE_THICKNESS };
+		whisker_solve_for sf;
+		double v;
+		if (whisker_solve_parse(whisker_csv_field(csv, (size_t)m->solved_col), &sf))
+			return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+			                    "solved", "expected modulus, length or thickness: \"%s\"",
+			                    whisker_csv_field(csv, (size_t)m->solved_col));
+		if ((st = whisker_csv_number(csv, (size_t)m->solved_value_col, &v, err)))
+			return st;
+		if (whisker_param_check((size_t)pid[sf], v, err) != WHISKER_OK) {
+			char msg[sizeof err->msg];
+			snprintf(msg, sizeof msg, "%s", err->msg);
+			return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+			                    "solved_value", "%s", msg);
+		}
+		whisker_param_set(d, (size_t)pid[sf], v, WHISKER_SRC_ROW);
 	}
 	return WHISKER_OK;
 }

@@ -47,26 +47,32 @@ is_rel "$(csv_get sel.csv fd)" "$(csv_get des.csv fd)" 1e-15 "fd written is the 
 "$D" --preset EF10 --medium water $q --units fit.csv >un.csv
 names_unique un.csv "--units" ,
 
-# an inconsistent K: warned, the computed value written; --strict fails
-printf 'k1,K\n3.6,5\n3.6,3.6000324\n3.6,5.0\n' >bad-k.csv
-"$D" --preset EF10 bad-k.csv >bk.csv 2>bk.err
-ok $? "a row whose K disagrees with its k1 still runs"
-is_eq "$(grep -c 'input column K = 5 differs from the computed K = 3.6000324 in 2 rows' bk.err)" 1 \
-	"one warning line for the 2 rows whose K differs (first: line 2)"
-grep -q "bad-k.csv:2: warning: input column K" bk.err
+# an inconsistent fd (a computed column only, e.g. a fit's measured fd):
+# warned, the computed value written; --strict fails
+printf 'k1,fd\n3.6,5\n3.6,64.69425973361828\n3.6,5.0\n' >bad-f.csv
+"$D" --preset EF10 bad-f.csv >bf.csv 2>bf.err
+ok $? "a row whose fd disagrees with its k1 still runs"
+is_eq "$(grep -c 'input column fd = 5 differs from the computed fd = 64.69425973 in 2 rows' bf.err)" 1 \
+	"one warning line for the 2 rows whose fd differs (first: line 2)"
+grep -q "bad-f.csv:2: warning: input column fd" bf.err
 ok $? "the warning names the first such row"
-is_rel "$(csv_get bk.csv K)" 3.6000324 1e-12 "the computed K (k1 + k2 l^2) is written"
-"$D" --preset EF10 $q bad-k.csv >/dev/null 2>bkq.err
-is_eq "$(grep -c 'input column' bkq.err)" 0 "--warnings none: no such line"
-expect_fail 1 "bad-k.csv:2: column \"K\": --strict: the input value 5 differs from the computed K" \
-	"--strict: an input value differing from the computed one fails" -- "$D" --preset EF10 --strict bad-k.csv
+is_rel "$(csv_get bf.csv fd)" 64.69425973361828 1e-12 "the computed fd is written"
+"$D" --preset EF10 $q bad-f.csv >/dev/null 2>bfq.err
+is_eq "$(grep -c 'input column' bfq.err)" 0 "--warnings none: no such line"
+expect_fail 1 "bad-f.csv:2: column \"fd\": --strict: the input value 5 differs from the computed fd" \
+	"--strict: an input value differing from the computed one fails" -- "$D" --preset EF10 --strict bad-f.csv
+# an inconsistent K (a name that means an input): refused, whatever --strict
+printf 'k1,K\n3.6,3.6000324\n3.6,5\n' >bad-k.csv
+expect_fail 65 'bad-k.csv:3: column "K": 5 differs from the computed K = 3.6000324' \
+	"a K differing from k1 + k2 l^2 is a data error naming the row" -- "$D" --preset EF10 bad-k.csv
 # rounding: K written to 4 digits agrees; units in the header are converted
 printf 'k1,K[mN m/rad]\n3.6,3600\n' >round.csv
 "$D" --preset EF10 round.csv >/dev/null 2>round.err
-is_eq "$(grep -c 'input column' round.err)" 0 "K = 3600 mN m/rad (4 digits) agrees with 3.6000324 N m/rad"
+ok $? "K = 3600 mN m/rad (4 digits) agrees with 3.6000324 N m/rad: exit 0"
+is_eq "$(grep -c 'input column' round.err)" 0 "... with no line about it"
 printf 'k1,K[mN m/rad]\n3.6,3601\n' >round2.csv
-"$D" --preset EF10 round2.csv >/dev/null 2>round2.err
-is_eq "$(grep -c 'input column K\[mN m/rad\] = 3601 differs' round2.err)" 1 "K = 3601 mN m/rad (off by 2.8e-4) is warned about"
+expect_fail 65 'column "K[mN m/rad]": 3601 differs' "K = 3601 mN m/rad (off by 2.8e-4) is refused" -- \
+	"$D" --preset EF10 round2.csv
 printf 'k1,K[Hz]\n3.6,5\n' >bad-u.csv
 expect_fail 65 "bad-u.csv:1: column \"K\": expected a rotational stiffness" "an input K in Hz (wrong dimension) is a data error" -- \
 	"$D" --preset EF10 bad-u.csv
