@@ -235,35 +235,42 @@ static size_t build_options(const cli_program *p, struct option *all)
 	return n;
 }
 
-/* Edit distance of two short strings (names of options, subcommands). */
+/* Edit distance of two short strings (names of options, subcommands), an
+ * adjacent transposition counting one ("lenght" -> "length": 1). */
 static size_t distance(const char *a, const char *b)
 {
-	size_t la = strlen(a), lb = strlen(b), row[64];
+	size_t la = strlen(a), lb = strlen(b), d[3][64];
 	if (la >= 63 || lb >= 63)
 		return 99;
 	for (size_t j = 0; j <= lb; j++)
-		row[j] = j;
+		d[0][j] = j;
 	for (size_t i = 1; i <= la; i++) {
-		size_t diag = row[0];
-		row[0] = i;
+		size_t *r = d[i % 3], *p = d[(i - 1) % 3], *pp = d[(i + 1) % 3];
+		r[0] = i;
 		for (size_t j = 1; j <= lb; j++) {
-			size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
-			if (up + 1 < best)
-				best = up + 1;
-			if (row[j - 1] + 1 < best)
-				best = row[j - 1] + 1;
-			diag = up;
-			row[j] = best;
+			size_t best = p[j - 1] + (a[i - 1] != b[j - 1]);
+			if (p[j] + 1 < best)
+				best = p[j] + 1;
+			if (r[j - 1] + 1 < best)
+				best = r[j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+			    pp[j - 2] + 1 < best)
+				best = pp[j - 2] + 1;
+			r[j] = best;
 		}
 	}
-	return row[lb];
+	return d[la % 3][lb];
 }
 
-/* The nearest of names to s, or NULL when nothing is near. */
+/* The nearest of names to s, or NULL when nothing is near: a suggestion
+ * is a typo of it, so the distance must be small against the length of
+ * what was typed (at most 1 edit up to 4 characters, 2 up to 8, 3 above)
+ * and leave at least half of the shorter name in common ("--zz" is not
+ * a typo of "--mc"). */
 const char *cli_nearest(const char *s, const char *const *names, size_t n)
 {
 	const char *best = NULL;
-	size_t bd = 99, ls = strlen(s);
+	size_t bd = 99, bl = 0, ls = strlen(s);
 	for (size_t i = 0; i < n; i++) {
 		size_t d = distance(s, names[i]);
 		if (ls >= 3 && !strncmp(names[i], s, ls))
@@ -271,9 +278,11 @@ const char *cli_nearest(const char *s, const char *const *names, size_t n)
 		if (d < bd) {
 			bd = d;
 			best = names[i];
+			bl = strlen(names[i]);
 		}
 	}
-	return bd <= (ls > 6 ? 3 : 2) ? best : NULL;
+	size_t lim = ls <= 4 ? 1 : ls <= 8 ? 2 : 3, shorter = ls < bl ? ls : bl;
+	return best && bd <= lim && 2 * bd <= shorter ? best : NULL;
 }
 
 static int unknown_option(cli *c, const struct option *all, size_t n, const char *text)
