@@ -149,6 +149,20 @@ static void help_table(FILE *f, const cli_opt *t)
 	}
 }
 
+/* A design parameter that does nothing in program p. */
+static int param_off(const cli_program *p, size_t id)
+{
+	return id < 64 && ((p->param_off >> id) & 1);
+}
+
+/* The usage error for such a parameter given as an option or swept. */
+static whisker_status param_off_bad(cli *c, const cli_program *p, size_t id)
+{
+	const char *note = p->param_notes ? p->param_notes[id] : NULL;
+	return cli_bad(c, "--%s does nothing in %s%s%s", whisker_param_get(id)->name, p->name,
+	               note ? ": " : "", note ? note : "");
+}
+
 /* The design parameters: --preset, --medium and the vocabulary, with
  * their units and defaults. */
 static void help_params(const cli_program *p, FILE *f)
@@ -173,13 +187,19 @@ static void help_params(const cli_program *p, FILE *f)
 	for (size_t id = 0; id < whisker_param_count(); id++) {
 		const whisker_param_info *pi = whisker_param_get(id);
 		double v = whisker_param_value(&d, id);
+		const char *note = p->param_notes ? p->param_notes[id] : NULL;
 		cli_opt o = { pi->name, 0, CLI_ARG_REQ, "X", NULL, help, NULL };
+		int k;
+		if (param_off(p, id))
+			continue;
 		if (isfinite(v)) {
 			whisker_format_double(v, 0, num);
-			snprintf(help, sizeof help, "%s [%s] (default %s)", pi->help, pi->si_unit, num);
+			k = snprintf(help, sizeof help, "%s [%s] (default %s)", pi->help, pi->si_unit, num);
 		} else {
-			snprintf(help, sizeof help, "%s [%s]", pi->help, pi->si_unit);
+			k = snprintf(help, sizeof help, "%s [%s]", pi->help, pi->si_unit);
 		}
+		if (note && k > 0 && (size_t)k < sizeof help)
+			snprintf(help + k, sizeof help - (size_t)k, "\n%s", note);
 		help_row(f, &o);
 	}
 }
@@ -356,6 +376,8 @@ static whisker_status parse_sweep(cli *c, const cli_program *p, void *ctx, const
 	*eq = '\0';
 	sw = &c->sw[c->nsweep];
 	sw->id = whisker_param_lookup(buf);
+	if (sw->id >= 0 && param_off(p, (size_t)sw->id))
+		return param_off_bad(c, p, (size_t)sw->id);
 	if (sw->id >= 0) {
 		sw->column = whisker_param_get((size_t)sw->id)->column;
 		unit = whisker_param_get((size_t)sw->id)->si_unit;
@@ -503,6 +525,8 @@ static whisker_status common_option(cli *c, const cli_program *p, void *ctx, int
 		size_t id = (size_t)(opt - CLI_OPT_PARAM), k;
 		const whisker_param_info *pi = whisker_param_get(id);
 		double val;
+		if (param_off(p, id))
+			return param_off_bad(c, p, id);
 		if ((st = cli_value(c, pi->name, arg, pi->si_unit, &val)))
 			return st;
 		if (whisker_param_check(id, val, &e) != WHISKER_OK)

@@ -60,6 +60,14 @@ typedef struct cli_program {
 	/* --help text of --medium when the program's use of it differs from
 	 * "water (default) or air"; NULL: that text */
 	const char *medium_help;
+	/* With CLI_DESIGN: per parameter id (WHISKER_NPARAM entries, or NULL),
+	 * what the parameter does in this program when that is less than in
+	 * whisker-design, appended to its --help line; and the ids that do
+	 * nothing here (bit id): not listed, and given as an option or swept,
+	 * a usage error with that note as the reason.  A design file's column
+	 * of such a parameter is read as whisker-design reads it. */
+	const char *const *param_notes;
+	uint64_t param_off;
 } cli_program;
 
 /* Parse argv into c (files, subcommand, common options) and the program's
@@ -115,7 +123,11 @@ typedef struct {
 	double out;             /* and the computed value                 */
 	const char *means;      /* what the name means as an input (the
 	                         * column that sets it), NULL: nothing; a
-	                         * differing value is then refused        */
+	                         * value differing from a computed number
+	                         * is then refused (not warned about)     */
+	int conflict;           /* set for this row: such a value          */
+	char cin[64];           /* its input text                          */
+	double cout;            /* and the computed value                  */
 } cli_shadow;
 
 typedef struct cli_layout {

@@ -304,6 +304,13 @@ static void check_shadow(const cli_layout *L, cli_shadow *s, const void *const *
 	if (isfinite(out) && (in == 0 ? fabs(out) <= absol :
 	    fabs(in - out) <= tol * fmax(fabs(in), fabs(out))))
 		return;
+	if (s->means && isfinite(out)) {
+		/* a value meant as an input, and another one computed */
+		snprintf(s->cin, sizeof s->cin, "%.*s", (int)(len < 63 ? len : 63), text);
+		s->cout = out;
+		s->conflict = 1;
+		return;
+	}
 	if (!s->rows++) {
 		snprintf(s->where, sizeof s->where, "%s:%ld", whisker_csv_path(csv), whisker_csv_line(csv));
 		snprintf(s->in, sizeof s->in, "%.*s", (int)(len < 63 ? len : 63), text);

@@ -572,7 +572,7 @@ static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void
 		}
 		for (size_t k = 0; k < L->nshadow; k++) {
 			cli_shadow *sh = &L->shadow[k];
-			if (sh->fresh && sh->means) {
+			if (sh->conflict) {
 				/* n = 1.2 in a design file means the boundary constant:
 				 * writing another n would be a silent wrong number */
 				const char *cn = L->cols[sh->col].name[0] ? L->cols[sh->col].name : L->cols[sh->col].col.name;
@@ -580,7 +580,7 @@ static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void
 				             L->cols[sh->incol].name,
 				             "%s differs from the computed %s = %.10g: a column %s writes is read "
 				             "back only as a check; use %s to set %s, or drop the column",
-				             sh->in, cn, sh->out, c->prog, sh->means, cn);
+				             sh->cin, cn, sh->cout, c->prog, sh->means, cn);
 				whisker_csv_close(csv);
 				*rc = cli_fail(c, WHISKER_EDATA, err);
 				return WHISKER_OK;

@@ -232,6 +232,25 @@ static void help_tail(FILE *f)
 	cli_help_columns(f, t, n);
 }
 
+/* What the design parameters that do not drive the model do here (found
+ * by running every forcing with and without each: whisker-sim(1), Design
+ * parameters); the electronics and ts_eps ones do nothing. */
+static const char *const param_notes[WHISKER_NPARAM] = {
+	[WHISKER_P_WHISKER_MODULUS] = "here: the shaft-bending warnings only (W01, W02, W11)",
+	[WHISKER_P_KINEMATIC_VISCOSITY] = "here: the Reynolds-number warning at --speed only (W05)",
+	[WHISKER_P_STROUHAL] = "here: the shedding frequency of --lift only",
+	[WHISKER_P_MAX_ANGLE] = "here: the wall of --contact and the W04 check",
+	[WHISKER_P_SHAFT_COEFFICIENT] = "here: the rigid-shaft warning only (W01)",
+	[WHISKER_P_SPEED] = "here: warnings only (W05, W06, W14); a flow is --flow FILE",
+	[WHISKER_P_SPEED_MIN] = "here: warnings only (W05, W14)",
+	[WHISKER_P_SPEED_MAX] = "here: the range warning at --speed only (W05)",
+	[WHISKER_P_FREQUENCY] = "here: warnings only (W11); the forcing is --sine F0:FREQ",
+	[WHISKER_P_FORCE_AMPLITUDE] = "here: the amplitude of --freq-response and --peak only",
+	[WHISKER_P_RESOLUTION] = "it gives whisker-design's umin",
+	[WHISKER_P_SATURATION_VOLTAGE] = "it caps whisker-design's umax",
+	[WHISKER_P_SETTLING_FRACTION] = "it sets whisker-design's ts_eps",
+};
+
 static const cli_program program = {
 	.name = "whisker-sim",
 	.usage = "Usage: whisker-sim [OPTIONS] FORCING        simulate one design\n"
@@ -246,6 +265,9 @@ static const cli_program program = {
 	.help_tail = help_tail,
 	.exit_status = "1 also: CVODE could not finish, or --check above the tolerance",
 	.see_also = "whisker-sim(1), whisker(7)",
+	.param_notes = param_notes,
+	.param_off = (1ull << WHISKER_P_RESOLUTION) | (1ull << WHISKER_P_SATURATION_VOLTAGE) |
+	             (1ull << WHISKER_P_SETTLING_FRACTION),
 };
 
 /* ------------------------------------------------------------------ */
