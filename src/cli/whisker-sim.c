@@ -74,6 +74,7 @@ typedef struct {
 	/* batch: the design columns (whisker_design_map), then K, B, J_eff, J */
 	whisker_design_map map;
 	long bc[4];
+	long nc;                 /* an n column: checked, not used (whisker-design(1)) */
 	cli_layout *L;
 	/* run state */
 	whisker_writer *w;
@@ -416,6 +417,10 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 				return st;
 		}
 	}
+	o->nc = -1;
+	for (size_t j = 0; j < whisker_csv_ncols(csv); j++)
+		if (!strcmp(whisker_csv_colname(csv, j), "n"))
+			o->nc = (long)j;
 	if (!any)
 		return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), 1, NULL,
 		                    "no design column: expected design parameters (k1, b1, inertia, length, preset, ...) or K, B, J_eff, J");
@@ -468,6 +473,18 @@ static whisker_status batch_row(void *ctx, whisker_csv *csv, whisker_writer *w, 
 		if ((st = whisker_predict(&d, &p, err)))
 			return st;
 		whisker_warnings_merge(&full, &p.warn);
+		/* n = 1.2 in a design file means the boundary constant: a row
+		 * whose design has another n is refused, as by whisker-design */
+		double n_in;
+		if (o->nc >= 0 && whisker_csv_field_len(csv, (size_t)o->nc) > 0 && isfinite(p.n)) {
+			if ((st = whisker_csv_number(csv, (size_t)o->nc, &n_in, err)))
+				return st;
+			if (!(fabs(n_in - p.n) <= 5e-3 * fmax(fabs(n_in), fabs(p.n))))
+				return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv), "n",
+				                    "%.10g differs from the row's design n = %.10g: an n column is read "
+				                    "only as a check; use %s to set n, or drop the column",
+				                    n_in, p.n, whisker_design_input_meaning("n"));
+		}
 	}
 	if ((st = whisker_sim_model_design(&d, &o->m, err)))
 		return st;

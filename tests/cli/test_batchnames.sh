@@ -47,4 +47,13 @@ is_rel "$(csv_get invb.csv fn 2)" 60 1e-9 "read back with the solved length: fn 
 is_rel "$(csv_get invb.csv J 2)" "$(csv_get inv.csv J 2)" 1e-12 "and J of the solved design"
 printf 'length,solved,solved_value\n0.1,width,3\n' >sv.csv
 expect_fail 65 'column "solved": expected modulus, length or thickness' "a bad solved cell" -- "$D" --preset EF10 sv.csv
+
+# --- whisker-sim --design reads n the same way ----------------------------
+S="$WHISKER_BIN/whisker-sim"
+expect_fail 65 'n.csv:2: column "n": 1.2 differs from the row' "whisker-sim --design: n = 1.2 beside the preset's k1 is refused" -- \
+	"$S" --design n.csv --preset EF10 --step 1 --duration 0.01
+grep -q 'use boundary_constant to set n' "$T/err"; ok $? "whisker-sim names boundary_constant"
+"$S" --design bc.csv --preset EF10 --step 1 --duration 0.01 >/dev/null 2>&1; ok $? "whisker-sim --design: boundary_constant and n agreeing"
+"$D" --preset EF10 --sweep length=0.05:0.2:3 >sw.csv 2>/dev/null
+"$S" --design sw.csv --preset EF10 --step 1 --duration 0.01 >/dev/null 2>&1; ok $? "whisker-sim --design on whisker-design output"
 done_testing
