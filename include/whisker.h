@@ -1877,6 +1877,13 @@ void whisker_warnings_merge(whisker_warnings *dst, const whisker_warnings *src);
  * caller that was asked for no uncertainty output and skips them. */
 whisker_status whisker_uncertainty_check(const whisker_design *dsg, const double *u,
                                          whisker_error *err);
+/* Relative uncertainties made absolute on a design: for each id with a
+ * finite rel[id] (a fraction: 0.1 for "10%"), u[id] = rel[id] |x_id| with
+ * x_id dsg's value wherever it came from (preset, option, row); other u
+ * stay.  rel may be NULL.  WHISKER_EUSAGE on "u-NAME" when rel is
+ * negative or the parameter has no value. */
+whisker_status whisker_uncertainty_relative(const whisker_design *dsg, const double *rel,
+                                            double *u, whisker_error *err);
 
 
 /* ------------------------------------------------------------------ */

@@ -189,17 +189,17 @@ static void help_params(const cli_program *p, FILE *f)
 		double v = whisker_param_value(&d, id);
 		const char *note = p->param_notes ? p->param_notes[id] : NULL;
 		cli_opt o = { pi->name, 0, CLI_ARG_REQ, "X", NULL, help, NULL };
-		int k;
 		if (param_off(p, id))
 			continue;
+		/* the note on a line of its own, the unit ending the text */
 		if (isfinite(v)) {
 			whisker_format_double(v, 0, num);
-			k = snprintf(help, sizeof help, "%s [%s] (default %s)", pi->help, pi->si_unit, num);
+			snprintf(help, sizeof help, "%s%s%s [%s] (default %s)", pi->help, note ? "\n" : "",
+			         note ? note : "", pi->si_unit, num);
 		} else {
-			k = snprintf(help, sizeof help, "%s [%s]", pi->help, pi->si_unit);
+			snprintf(help, sizeof help, "%s%s%s [%s]", pi->help, note ? "\n" : "",
+			         note ? note : "", pi->si_unit);
 		}
-		if (note && k > 0 && (size_t)k < sizeof help)
-			snprintf(help + k, sizeof help - (size_t)k, "\n%s", note);
 		help_row(f, &o);
 	}
 }

@@ -27,6 +27,7 @@ typedef struct {
 	double ref_speed;    /* --reference-speed (NAN: not given) */
 	/* uncertainty */
 	double u[MAX_PARAMS];
+	double u_rel[MAX_PARAMS]; /* --u-NAME P%: the fraction (NAN: absolute) */
 	int has_u;
 	int skip_u, u_known;   /* no u_ column selected: only check u       */
 	unsigned long long mc, seed;
@@ -85,8 +86,9 @@ static const cli_opt *prog_options(void)
 	for (size_t i = 0; i < sizeof fixed_opts / sizeof fixed_opts[0]; i++) {
 		if (fixed_opts[i].key == OPT_MC)
 			opts[n++] = (cli_opt){ "u-NAME", 0, CLI_ARG_DOC, "X", NULL,
-			                       "standard uncertainty of parameter NAME (same unit); adds\n"
-			                       "u_ columns by first-order (GUM) propagation", "Uncertainty" };
+			                       "standard uncertainty of parameter NAME (same unit, or P%\n"
+			                       "of NAME's value wherever it comes from: 10%); adds u_\n"
+			                       "columns by first-order (GUM) propagation", "Uncertainty" };
 		opts[n++] = fixed_opts[i];
 	}
 	for (size_t id = 0; id < whisker_param_count() && id < MAX_PARAMS; id++) {
@@ -136,6 +138,20 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 		const whisker_param_info *p = whisker_param_get(id);
 		char uname[64];
 		snprintf(uname, sizeof uname, "u-%s", p->name);
+		size_t len = strlen(arg);
+		while (len && arg[len - 1] == ' ')
+			len--;
+		o->u_rel[id] = NAN;
+		if (len && arg[len - 1] == '%') {
+			/* relative: P % of the value, wherever it comes from */
+			if ((st = cli_value(c, uname, arg, "1", &o->u_rel[id])))
+				return st;
+			if (!(o->u_rel[id] >= 0))
+				return cli_bad(c, "--u-%s: an uncertainty must not be negative", p->name);
+			o->u[id] = 0;
+			o->has_u = 1;
+			return WHISKER_OK;
+		}
 		if ((st = cli_value(c, uname, arg, p->si_unit, &o->u[id])))
 			return st;
 		if (!(o->u[id] >= 0))
@@ -267,9 +283,12 @@ enum { SLOT_RES = 1, SLOT_PRED = 2 };
 /* A target with no solution is a row status (exit 1 for one design);
  * any other failure is returned.  text: warning messages too. */
 static whisker_status evaluate(const options *o, const whisker_design *d,
-                               const whisker_target *t, const double *u,
-                               int text, result *r, whisker_error *err)
+                               const whisker_target *t, const double *u_in,
+                               const double *u_rel, int text, result *r,
+                               whisker_error *err)
 {
+	double ua[MAX_PARAMS];
+	const double *u = u_in;
 	whisker_design solved;
 	const whisker_design *use = d;
 	whisker_warnings sol_warn;
@@ -325,6 +344,13 @@ static whisker_status evaluate(const options *o, const whisker_design *d,
 	else
 		whisker_warn_plausible(d, &r->p.warn);
 	r->ok = 1;
+	if (u && u_rel) {
+		/* --u-NAME P%: of the value the design has (the solved one) */
+		memcpy(ua, u_in, sizeof ua);
+		if ((st = whisker_uncertainty_relative(use, u_rel, ua, err)))
+			return st;
+		u = ua;
+	}
 	if (u) {
 		size_t cnt[MAX_OUT], rej;
 		double mean[MAX_OUT];
@@ -442,7 +468,7 @@ static int single(options *o, cli_layout *L)
 	if (st == WHISKER_OK)
 		st = cli_apply_design(c, &d, NULL, &err);
 	if (st == WHISKER_OK)
-		st = evaluate(o, &d, o->has_target ? &o->target : NULL, o->has_u ? o->u : NULL, 1, &r, &err);
+		st = evaluate(o, &d, o->has_target ? &o->target : NULL, o->has_u ? o->u : NULL, o->u_rel, 1, &r, &err);
 	if (st != WHISKER_OK)
 		return cli_fail(c, st, &err);
 	if (!r.ok) {
@@ -483,7 +509,7 @@ static whisker_status sweep_row(void *ctx, uint64_t row, whisker_writer *w,
 	/* the swept values and the bounds they meet: the rest was checked */
 	if (o->checked && (st = whisker_design_check_some(&d, o->sw_dom, o->sw_rel, err)) != WHISKER_OK)
 		return st;
-	st = evaluate(o, &d, o->has_target ? &t : NULL, w && o->has_u ? o->u : NULL, !w, &r, err);
+	st = evaluate(o, &d, o->has_target ? &t : NULL, w && o->has_u ? o->u : NULL, o->u_rel, !w, &r, err);
 	if (st != WHISKER_OK)
 		return st;
 	row_warnings(&r, wo);
@@ -632,8 +658,13 @@ static whisker_status batch_row(void *ctx, whisker_csv *csv, whisker_writer *w,
 		o->skip_u = !selects_u(o->L);
 		o->u_known = 1;
 	}
-	if (st == WHISKER_OK)
-		st = evaluate(o, &d, o->b_target ? &t : NULL, w && o->b_unc ? u : NULL, !w, &r, err);
+	if (st == WHISKER_OK) {
+		/* a row's u_NAME cell wins over --u-NAME P% */
+		double rel[MAX_PARAMS];
+		for (size_t id = 0; id < MAX_PARAMS; id++)
+			rel[id] = o->map.u_col[id] >= 0 ? NAN : o->u_rel[id];
+		st = evaluate(o, &d, o->b_target ? &t : NULL, w && o->b_unc ? u : NULL, rel, !w, &r, err);
+	}
 	if (st != WHISKER_OK)
 		return st;
 	row_warnings(&r, wo);
@@ -780,6 +811,8 @@ int main(int argc, char **argv)
 
 	o.ref_speed = NAN;
 	o.seed = 1;
+	for (size_t id = 0; id < MAX_PARAMS; id++)
+		o.u_rel[id] = NAN;
 	program_opts_init();
 	if ((rc = cli_parse(&o.c, &program, &o, argc, argv)) >= 0 || (rc = check_options(&o)) >= 0)
 		return rc;

@@ -27,8 +27,8 @@ static const cli_opt prog_opts[] = {
 	  "decay from the detected release, after the last contact)", NULL },
 	{ "to", OPT_TO, CLI_ARG_REQ, "TIME", "s", "end of the ring-down window (default: the end)", NULL },
 	{ "stiffness", OPT_STIFF, CLI_ARG_REQ, "K", "N m/rad", "static stiffness for J_eff = K/(wd^2+sigma^2)", NULL },
-	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness", NULL },
-	{ "u-inertia", OPT_UJ, CLI_ARG_REQ, "U", "kg m2", "standard uncertainty of --inertia", NULL },
+	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness (or P% of it)", NULL },
+	{ "u-inertia", OPT_UJ, CLI_ARG_REQ, "U", "kg m2", "standard uncertainty of --inertia (or P% of J)", NULL },
 	{ "no-drift", OPT_NODRIFT, CLI_ARG_NONE, NULL, NULL, "do not fit a linear drift", NULL },
 	{ "no-intercept", OPT_NOINT, CLI_ARG_NONE, NULL, NULL, "scale: fit T = K theta through the origin (default T = K theta + T0); refused when T0 is significant", NULL },
 	{ "signal", OPT_SIGNAL, CLI_ARG_REQ, "COL", NULL, "ring-down signal column (default theta, x or v)", NULL },
@@ -44,6 +44,7 @@ typedef struct {
 	cli c;
 	const char *cmd;
 	double arm, from, to, K, uK, uJ;
+	double uK_rel, uJ_rel;   /* --u-stiffness P%, --u-inertia P%: fractions (NAN: absolute) */
 	int drift, intercept;
 	const char *signal, *angle_col, *scale_file, *impulse_file, *plot;
 	char **files;
@@ -62,6 +63,15 @@ static whisker_status positive(cli *c, const char *name, const char *arg, const 
 	return WHISKER_OK;
 }
 
+/* A value ending in % (relative to the quantity it is the uncertainty of). */
+static int relative(const char *arg)
+{
+	size_t len = strlen(arg);
+	while (len && arg[len - 1] == ' ')
+		len--;
+	return len && arg[len - 1] == '%';
+}
+
 static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 {
 	options *o = ctx;
@@ -70,8 +80,14 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 	case OPT_FROM: return cli_value(c, "from", arg, "s", &o->from);
 	case OPT_TO: return cli_value(c, "to", arg, "s", &o->to);
 	case OPT_STIFF: return positive(c, "stiffness", arg, "N m/rad", &o->K, 0);
-	case OPT_UK: return positive(c, "u-stiffness", arg, "N m/rad", &o->uK, 1);
-	case OPT_UJ: return positive(c, "u-inertia", arg, "kg m2", &o->uJ, 1);
+	case OPT_UK:
+		o->uK = o->uK_rel = NAN;
+		return relative(arg) ? positive(c, "u-stiffness", arg, "1", &o->uK_rel, 1)
+		                     : positive(c, "u-stiffness", arg, "N m/rad", &o->uK, 1);
+	case OPT_UJ:
+		o->uJ = o->uJ_rel = NAN;
+		return relative(arg) ? positive(c, "u-inertia", arg, "1", &o->uJ_rel, 1)
+		                     : positive(c, "u-inertia", arg, "kg m2", &o->uJ, 1);
 	case OPT_NODRIFT: o->drift = 0; return WHISKER_OK;
 	case OPT_NOINT: o->intercept = 0; return WHISKER_OK;
 	case OPT_SIGNAL: o->signal = arg; return WHISKER_OK;
@@ -127,7 +143,7 @@ static int parse_options(int argc, char **argv, options *o)
 	whisker_status st = WHISKER_OK;
 	int rc;
 
-	o->arm = 0.17; o->from = o->to = o->K = o->uK = o->uJ = NAN;
+	o->arm = 0.17; o->from = o->to = o->K = o->uK = o->uJ = o->uK_rel = o->uJ_rel = NAN;
 	o->drift = 1; o->intercept = 1;
 	if ((rc = cli_parse(c, &program, o, argc, argv)) >= 0)
 		return rc;
@@ -142,6 +158,8 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "module needs --scale FILE and --impulse FILE and no other FILE");
 	else if (!(o->arm > 0))
 		st = cli_bad(c, "--arm must be positive");
+	else if (isfinite(o->uK_rel) && !isfinite(o->K))
+		st = cli_bad(c, "--u-stiffness %g%%: a relative uncertainty needs --stiffness", 100 * o->uK_rel);
 	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 
@@ -448,7 +466,8 @@ static void rd_opts(options *o, const whisker_design *d, whisker_rd_opts *ro)
 	ro->settle = d->settle;
 	ro->b2ell2 = d->sens.b2 * d->geom.ell * d->geom.ell;
 	ro->K = o->K;
-	ro->u_K = o->uK;
+	/* P % of the stiffness and of J, wherever J came from */
+	ro->u_K = isfinite(o->uK_rel) ? o->uK_rel * fabs(o->K) : o->uK;
 	if (cli_given(&o->c, "inertia")) {
 		ro->J = d->J;
 	} else {
@@ -457,7 +476,7 @@ static void rd_opts(options *o, const whisker_design *d, whisker_rd_opts *ro)
 		ro->J_from_geometry = !o->c.preset && !cli_given(&o->c, "whisker-diameter") &&
 		                      !cli_given(&o->c, "length");
 	}
-	ro->u_J = o->uJ;
+	ro->u_J = isfinite(o->uJ_rel) ? o->uJ_rel * fabs(ro->J) : o->uJ;
 	ro->medium_known = o->c.medium >= 0 || cli_given(&o->c, "inertia");
 }
 
@@ -546,7 +565,7 @@ static int run_module(options *o)
 		st = fit_rd_file(o, &ro, o->impulse_file, &kr, &r, &err);
 	}
 	if (!st) {
-		st = whisker_fit_module(&s, &r, ro.J, isfinite(o->uJ) ? o->uJ : 0, ro.b2ell2, &m, &err);
+		st = whisker_fit_module(&s, &r, ro.J, isfinite(ro.u_J) ? ro.u_J : 0, ro.b2ell2, &m, &err);
 		st = whisker_log_locate(&kr.log, st, &err);
 	}
 	if (st) {

@@ -114,6 +114,27 @@ whisker_status whisker_uncertainty_check(const whisker_design *dsg, const double
 	return check_u(dsg, u, err);
 }
 
+whisker_status whisker_uncertainty_relative(const whisker_design *dsg, const double *rel,
+                                            double *u, whisker_error *err)
+{
+	char nm[64];
+
+	for (size_t i = 0; rel && i < whisker_param_count(); i++) {
+		double x;
+		if (!isfinite(rel[i]))
+			continue;
+		if (rel[i] < 0)
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "a relative uncertainty must not be negative");
+		x = whisker_param_value(dsg, i);
+		if (!isfinite(x))
+			return whisker_fail_param(err, WHISKER_EUSAGE, u_name(i, nm, sizeof nm),
+			                          "is relative but %s has no value", whisker_param_get(i)->name);
+		u[i] = rel[i] * fabs(x);
+	}
+	return WHISKER_OK;
+}
+
 /* "1e+300 Pa" */
 static void show(double v, const char *si_unit, char *buf, size_t size)
 {
