@@ -77,6 +77,29 @@ int main(void)
 		ok(s.warn.mask & (1u << WHISKER_W10), "W10 for hysteresis and intercept: %s", s.warn.text[WHISKER_W10]);
 		ok(fabs(s.t_T0) > 3, "intercept significant (t = %.3g)", s.t_T0);
 	}
+	/* 3b. through the origin: the seeded log without offset fits with
+	 * every column of that model; the offset log of 3. is refused */
+	{
+		synth_scale_p p = { 3.6000324, 0, 0, 0.17, 0.27, 28, 1e-3, 0.3, 7 };
+		size_t n = synth_scale(&p, th, kg, ph);
+		for (size_t i = 0; i < n; i++)
+			T[i] = whisker_scale_torque(WHISKER_SCALE_LOAD, kg[i], 0.17);
+		whisker_scale_defaults(&o);
+		o.intercept = 0;
+		ok(whisker_fit_scale(th, T, NULL, n, &o, &s, &e) == WHISKER_OK, "through the origin: fits");
+		is_rel(s.K, p.K, 0.01, "through the origin: K within 1 %");
+		is_rel(s.K, s.pooled.K0, 1e-15, "K is the through-origin slope");
+		ok(s.T0 == 0 && isnan(s.u_T0) && isnan(s.t_T0), "T0 = 0, u_T0 and t_T0 not defined");
+		is_rel(s.r2, s.pooled.r2_0, 1e-15, "r2 of the through-origin residuals");
+		ok(s.has_branches && s.K_load == s.load.K0 && s.K_unload == s.unload.K0,
+		   "branch K through the origin too");
+		synth_scale_p q = { 3.6, 0.02, 0.08, 0.17, 0.27, 28, 1e-3, 0.3, 6 };
+		n = synth_scale(&q, th, kg, ph);
+		for (size_t i = 0; i < n; i++)
+			T[i] = whisker_scale_torque(WHISKER_SCALE_LOAD, kg[i], 0.17);
+		ok(whisker_fit_scale(th, T, NULL, n, &o, &s, &e) == WHISKER_ENOSOLUTION,
+		   "offset log through the origin refused: %s", e.msg);
+	}
 	/* 4. bad input */
 	{
 		double a[3] = { 0.1, 0.1, 0.1 }, b[3] = { 1, 2, 3 };
