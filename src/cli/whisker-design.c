@@ -218,7 +218,9 @@ static cli_program program = {
 	         "one design from the options; each FILE (- for standard input) is a CSV of\n"
 	         "design rows whose columns name parameters (length, modulus, ..., preset,\n"
 	         "medium, target_fr, u_modulus; units in headers such as length[mm]); every\n"
-	         "row comes back with the computed columns appended.\n",
+	         "row comes back with the computed columns appended.  A column named like a\n"
+	         "computed one is only checked: n, J, K or B differing from it is refused\n"
+	         "(set n by boundary_constant, J by inertia, K and B by k1 and b1).\n",
 	.flags = CLI_DESIGN | CLI_SWEEP,
 	.option = option,
 	.sweep_name = sweep_name,
