@@ -396,6 +396,8 @@ typedef struct {
 	                                     * takes NAME's column unit: its
 	                                     * factor to SI (1 otherwise)    */
 	long preset_col, medium_col;
+	long solved_col, solved_value_col; /* an inversion's output read back:
+	                        * the solved parameter takes solved_value  */
 	size_t known;           /* parameter, preset and medium columns found */
 	int has_u;
 	whisker_design base;    /* a row's design without a preset cell       */
@@ -416,6 +418,11 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
                                       whisker_design *d, double *u,
                                       whisker_error *err);
+/* What a header cell that is a computed column's name but a user may mean
+ * as an input stands for (exact case): the column that sets it, as text
+ * ("boundary_constant" for n, "inertia" for J, "k1 (K = k1 + k2 l^2)" for
+ * K); NULL when the name means nothing as an input. */
+const char *whisker_design_input_meaning(const char *name);
 
 /* ------------------------------------------------------------------ */
 /* Predictions (whisker(7), EQUATIONS and WARNINGS)                   */
@@ -881,7 +888,9 @@ typedef struct {
 	int has_branches;      /* both branches have >= 3 points              */
 	double K, u_K;         /* the reported K (pooled, opts.intercept)      */
 	double k1, u_k1;       /* K - k2 l^2                                   */
-	double T0, u_T0, t_T0; /* intercept and its t statistic (pooled)       */
+	double T0, u_T0, t_T0; /* intercept and its t statistic (pooled); with
+	                        * opts.intercept 0: T0 = 0, u_T0 = t_T0 = NAN */
+	double K_load, u_K_load, K_unload, u_K_unload; /* branch K of the model fitted */
 	double r2, lin_pct, hyst_pct; /* R^2, linearity and hysteresis, % FS */
 	double fs_torque;      /* full scale: max |T|                          */
 	double angle_min, angle_max;
@@ -1868,6 +1877,13 @@ void whisker_warnings_merge(whisker_warnings *dst, const whisker_warnings *src);
  * caller that was asked for no uncertainty output and skips them. */
 whisker_status whisker_uncertainty_check(const whisker_design *dsg, const double *u,
                                          whisker_error *err);
+/* Relative uncertainties made absolute on a design: for each id with a
+ * finite rel[id] (a fraction: 0.1 for "10%"), u[id] = rel[id] |x_id| with
+ * x_id dsg's value wherever it came from (preset, option, row); other u
+ * stay.  rel may be NULL.  WHISKER_EUSAGE on "u-NAME" when rel is
+ * negative or the parameter has no value. */
+whisker_status whisker_uncertainty_relative(const whisker_design *dsg, const double *rel,
+                                            double *u, whisker_error *err);
 
 
 /* ------------------------------------------------------------------ */

@@ -149,6 +149,20 @@ static void help_table(FILE *f, const cli_opt *t)
 	}
 }
 
+/* A design parameter that does nothing in program p. */
+static int param_off(const cli_program *p, size_t id)
+{
+	return id < 64 && ((p->param_off >> id) & 1);
+}
+
+/* The usage error for such a parameter given as an option or swept. */
+static whisker_status param_off_bad(cli *c, const cli_program *p, size_t id)
+{
+	const char *note = p->param_notes ? p->param_notes[id] : NULL;
+	return cli_bad(c, "--%s does nothing in %s%s%s", whisker_param_get(id)->name, p->name,
+	               note ? ": " : "", note ? note : "");
+}
+
 /* The design parameters: --preset, --medium and the vocabulary, with
  * their units and defaults. */
 static void help_params(const cli_program *p, FILE *f)
@@ -173,12 +187,18 @@ static void help_params(const cli_program *p, FILE *f)
 	for (size_t id = 0; id < whisker_param_count(); id++) {
 		const whisker_param_info *pi = whisker_param_get(id);
 		double v = whisker_param_value(&d, id);
+		const char *note = p->param_notes ? p->param_notes[id] : NULL;
 		cli_opt o = { pi->name, 0, CLI_ARG_REQ, "X", NULL, help, NULL };
+		if (param_off(p, id))
+			continue;
+		/* the note on a line of its own, the unit ending the text */
 		if (isfinite(v)) {
 			whisker_format_double(v, 0, num);
-			snprintf(help, sizeof help, "%s [%s] (default %s)", pi->help, pi->si_unit, num);
+			snprintf(help, sizeof help, "%s%s%s [%s] (default %s)", pi->help, note ? "\n" : "",
+			         note ? note : "", pi->si_unit, num);
 		} else {
-			snprintf(help, sizeof help, "%s [%s]", pi->help, pi->si_unit);
+			snprintf(help, sizeof help, "%s%s%s [%s]", pi->help, note ? "\n" : "",
+			         note ? note : "", pi->si_unit);
 		}
 		help_row(f, &o);
 	}
@@ -235,35 +255,42 @@ static size_t build_options(const cli_program *p, struct option *all)
 	return n;
 }
 
-/* Edit distance of two short strings (names of options, subcommands). */
+/* Edit distance of two short strings (names of options, subcommands), an
+ * adjacent transposition counting one ("lenght" -> "length": 1). */
 static size_t distance(const char *a, const char *b)
 {
-	size_t la = strlen(a), lb = strlen(b), row[64];
+	size_t la = strlen(a), lb = strlen(b), d[3][64];
 	if (la >= 63 || lb >= 63)
 		return 99;
 	for (size_t j = 0; j <= lb; j++)
-		row[j] = j;
+		d[0][j] = j;
 	for (size_t i = 1; i <= la; i++) {
-		size_t diag = row[0];
-		row[0] = i;
+		size_t *r = d[i % 3], *p = d[(i - 1) % 3], *pp = d[(i + 1) % 3];
+		r[0] = i;
 		for (size_t j = 1; j <= lb; j++) {
-			size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
-			if (up + 1 < best)
-				best = up + 1;
-			if (row[j - 1] + 1 < best)
-				best = row[j - 1] + 1;
-			diag = up;
-			row[j] = best;
+			size_t best = p[j - 1] + (a[i - 1] != b[j - 1]);
+			if (p[j] + 1 < best)
+				best = p[j] + 1;
+			if (r[j - 1] + 1 < best)
+				best = r[j - 1] + 1;
+			if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+			    pp[j - 2] + 1 < best)
+				best = pp[j - 2] + 1;
+			r[j] = best;
 		}
 	}
-	return row[lb];
+	return d[la % 3][lb];
 }
 
-/* The nearest of names to s, or NULL when nothing is near. */
+/* The nearest of names to s, or NULL when nothing is near: a suggestion
+ * is a typo of it, so the distance must be small against the length of
+ * what was typed (at most 1 edit up to 4 characters, 2 up to 8, 3 above)
+ * and leave at least half of the shorter name in common ("--zz" is not
+ * a typo of "--mc"). */
 const char *cli_nearest(const char *s, const char *const *names, size_t n)
 {
 	const char *best = NULL;
-	size_t bd = 99, ls = strlen(s);
+	size_t bd = 99, bl = 0, ls = strlen(s);
 	for (size_t i = 0; i < n; i++) {
 		size_t d = distance(s, names[i]);
 		if (ls >= 3 && !strncmp(names[i], s, ls))
@@ -271,9 +298,11 @@ const char *cli_nearest(const char *s, const char *const *names, size_t n)
 		if (d < bd) {
 			bd = d;
 			best = names[i];
+			bl = strlen(names[i]);
 		}
 	}
-	return bd <= (ls > 6 ? 3 : 2) ? best : NULL;
+	size_t lim = ls <= 4 ? 1 : ls <= 8 ? 2 : 3, shorter = ls < bl ? ls : bl;
+	return best && bd <= lim && 2 * bd <= shorter ? best : NULL;
 }
 
 static int unknown_option(cli *c, const struct option *all, size_t n, const char *text)
@@ -347,6 +376,8 @@ static whisker_status parse_sweep(cli *c, const cli_program *p, void *ctx, const
 	*eq = '\0';
 	sw = &c->sw[c->nsweep];
 	sw->id = whisker_param_lookup(buf);
+	if (sw->id >= 0 && param_off(p, (size_t)sw->id))
+		return param_off_bad(c, p, (size_t)sw->id);
 	if (sw->id >= 0) {
 		sw->column = whisker_param_get((size_t)sw->id)->column;
 		unit = whisker_param_get((size_t)sw->id)->si_unit;
@@ -494,6 +525,8 @@ static whisker_status common_option(cli *c, const cli_program *p, void *ctx, int
 		size_t id = (size_t)(opt - CLI_OPT_PARAM), k;
 		const whisker_param_info *pi = whisker_param_get(id);
 		double val;
+		if (param_off(p, id))
+			return param_off_bad(c, p, id);
 		if ((st = cli_value(c, pi->name, arg, pi->si_unit, &val)))
 			return st;
 		if (whisker_param_check(id, val, &e) != WHISKER_OK)

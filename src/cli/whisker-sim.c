@@ -74,6 +74,7 @@ typedef struct {
 	/* batch: the design columns (whisker_design_map), then K, B, J_eff, J */
 	whisker_design_map map;
 	long bc[4];
+	long nc;                 /* an n column: checked, not used (whisker-design(1)) */
 	cli_layout *L;
 	/* run state */
 	whisker_writer *w;
@@ -232,6 +233,25 @@ static void help_tail(FILE *f)
 	cli_help_columns(f, t, n);
 }
 
+/* What the design parameters that do not drive the model do here (found
+ * by running every forcing with and without each: whisker-sim(1), Design
+ * parameters); the electronics and ts_eps ones do nothing. */
+static const char *const param_notes[WHISKER_NPARAM] = {
+	[WHISKER_P_WHISKER_MODULUS] = "here: the shaft-bending warnings only (W01, W02, W11)",
+	[WHISKER_P_KINEMATIC_VISCOSITY] = "here: the Reynolds-number warning at --speed only (W05)",
+	[WHISKER_P_STROUHAL] = "here: the shedding frequency of --lift only",
+	[WHISKER_P_MAX_ANGLE] = "here: the wall of --contact and the W04 check",
+	[WHISKER_P_SHAFT_COEFFICIENT] = "here: the rigid-shaft warning only (W01)",
+	[WHISKER_P_SPEED] = "here: warnings only (W05, W06, W14); a flow is --flow FILE",
+	[WHISKER_P_SPEED_MIN] = "here: warnings only (W05, W14)",
+	[WHISKER_P_SPEED_MAX] = "here: the range warning at --speed only (W05)",
+	[WHISKER_P_FREQUENCY] = "here: warnings only (W11); the forcing is --sine F0:FREQ",
+	[WHISKER_P_FORCE_AMPLITUDE] = "here: the amplitude of --freq-response and --peak only",
+	[WHISKER_P_RESOLUTION] = "it gives whisker-design's umin",
+	[WHISKER_P_SATURATION_VOLTAGE] = "it caps whisker-design's umax",
+	[WHISKER_P_SETTLING_FRACTION] = "it sets whisker-design's ts_eps",
+};
+
 static const cli_program program = {
 	.name = "whisker-sim",
 	.usage = "Usage: whisker-sim [OPTIONS] FORCING        simulate one design\n"
@@ -246,6 +266,9 @@ static const cli_program program = {
 	.help_tail = help_tail,
 	.exit_status = "1 also: CVODE could not finish, or --check above the tolerance",
 	.see_also = "whisker-sim(1), whisker(7)",
+	.param_notes = param_notes,
+	.param_off = (1ull << WHISKER_P_RESOLUTION) | (1ull << WHISKER_P_SATURATION_VOLTAGE) |
+	             (1ull << WHISKER_P_SETTLING_FRACTION),
 };
 
 /* ------------------------------------------------------------------ */
@@ -394,6 +417,10 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 				return st;
 		}
 	}
+	o->nc = -1;
+	for (size_t j = 0; j < whisker_csv_ncols(csv); j++)
+		if (!strcmp(whisker_csv_colname(csv, j), "n"))
+			o->nc = (long)j;
 	if (!any)
 		return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), 1, NULL,
 		                    "no design column: expected design parameters (k1, b1, inertia, length, preset, ...) or K, B, J_eff, J");
@@ -446,6 +473,18 @@ static whisker_status batch_row(void *ctx, whisker_csv *csv, whisker_writer *w, 
 		if ((st = whisker_predict(&d, &p, err)))
 			return st;
 		whisker_warnings_merge(&full, &p.warn);
+		/* n = 1.2 in a design file means the boundary constant: a row
+		 * whose design has another n is refused, as by whisker-design */
+		double n_in;
+		if (o->nc >= 0 && whisker_csv_field_len(csv, (size_t)o->nc) > 0 && isfinite(p.n)) {
+			if ((st = whisker_csv_number(csv, (size_t)o->nc, &n_in, err)))
+				return st;
+			if (!(fabs(n_in - p.n) <= 5e-3 * fmax(fabs(n_in), fabs(p.n))))
+				return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv), "n",
+				                    "%.10g differs from the row's design n = %.10g: an n column is read "
+				                    "only as a check; use %s to set n, or drop the column",
+				                    n_in, p.n, whisker_design_input_meaning("n"));
+		}
 	}
 	if ((st = whisker_sim_model_design(&d, &o->m, err)))
 		return st;
