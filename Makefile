@@ -7,7 +7,7 @@
 #   make demo       the main job on the shipped data
 #   make bench      benchmarks;  make figures  the README's figures (gnuplot)
 #   make fuzz       libFuzzer on every input path (FUZZ_SECONDS=60 each)
-#   make coverage   the ring-down fit's coverage study (tests/stat; minutes)
+#   make coverage   the ring-down fit's coverage study (tests/stat; 2000 records a corner, minutes)
 #   make protocols  release detection over the seeded bench protocols (tests/stat)
 #   make install PREFIX=...;  make uninstall;  make clean
 #   make V=1        print the full commands (default: "CC src/lib/model.c")
@@ -128,8 +128,8 @@ VALGRIND_TESTS ?= tests/cli/test_inputs.sh tests/cli/test_output.sh \
 check-valgrind: all $(B)/bin/whisker-gen
 	@WHISKER_VALGRIND=1 sh tests/run.sh $(B) $(VALGRIND_TESTS)
 
-# the full coverage study of the ring-down fit's 95 % intervals (about a
-# minute on a loaded machine; the fast part runs in make check)
+# the full coverage study of the ring-down fit's 95 % intervals (2000
+# records a corner: about 4 minutes; the fast part runs in make check)
 $(B)/stat/rd_coverage: tests/stat/rd_coverage.c tests/stat/rd_coverage.h $(B)/libwhisker.a $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(call say,CC,$<)$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS)

@@ -2345,6 +2345,94 @@ static void rd_start_spread(rd_fit *C)
 	C->cov[PW * np + PS] += sw / n;
 }
 
+#define RD_BOOT_N 200       /* bootstrap-t: replicates, ...                */
+#define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma ...         */
+#define RD_BOOT_MAXN 20000  /* ... over windows of <= 20000 samples         */
+#define RD_BOOT_OK 0.9      /* used when >= 90 % of the replicates refit    */
+#define RD_BOOT_SEED 0x5eedb0075eedULL /* fixed: the same log, the same u  */
+
+/* Where the decay is known to a few per cent or worse, its linearised
+ * standard errors are estimated at the estimate: a sigma drawn low comes
+ * with a u_wd (~ sigma^3/2) drawn low, and error / u spreads wider than
+ * the normal's (sd 1.1..1.2 at 10 dB and zeta 0.2).  Calibrate them by a
+ * parametric bootstrap-t (whisker(7), RING-DOWN FIT): RD_BOOT_N records
+ * of the fitted model plus white noise of the residual rms on the
+ * window's samples, each refitted from the estimate; k = the 95th
+ * percentile of |sigma* - sigma| / u*(sigma) over the replicates, / 1.96
+ * (u* the replicate's own linearised error); u(sigma) becomes k times
+ * the linearised one where that is larger than what C->cov holds (the
+ * start-choice spread and the profile interval stay when larger); wd
+ * alike; (sigma, wd) keep their correlation.  Deterministic: a fixed
+ * seed.  Returns WHISKER_ENOMEM or WHISKER_OK. */
+static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
+{
+	rd_prob *P = &C->P;
+	int np = P->np, js[2] = { PS, PW };
+	size_t dof = P->nobs - (size_t)np;
+	if (P->expo || P->nobs > RD_BOOT_MAXN || !(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]))
+		return WHISKER_OK;
+	size_t m = P->i1 - P->i0;
+	double *ys = malloc(P->i1 * sizeof *ys), *mod = malloc(m * sizeof *mod);
+	double *z = malloc(2 * RD_BOOT_N * sizeof *z);
+	if (!ys || !mod || !z) {
+		free(ys);
+		free(mod);
+		free(z);
+		return WHISKER_ENOMEM;
+	}
+	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK)
+		rd_model_run(P, C->p, C->t, i, P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK, mod + (i - P->i0));
+	double s = sqrt(2 * C->F / (double)dof);
+	whisker_rng g;
+	whisker_rng_seed(&g, RD_BOOT_SEED);
+	whisker_rd_fit rsave = *C->r;
+	int n = 0;
+	for (int b = 0; b < RD_BOOT_N; b++) {
+		for (size_t i = P->i0; i < P->i1; i++)
+			ys[i] = mod[i - P->i0] + s * whisker_rng_normal(&g);
+		rd_prob Q = *P;
+		Q.y = ys;
+		double q[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], inv[FIT_MAXP * FIT_MAXP], F;
+		memcpy(q, C->p, sizeof q);
+		if (rd_warm_refit(&Q, q, H, &F)) {
+			whisker_error e2;
+			whisker_error_clear(&e2);
+			memcpy(q, C->p, sizeof q);
+			if (fit_stage(&Q, q, C->o, H, &F, C->r, &e2))
+				continue;
+		}
+		if (fit_spd_inverse(H, np, inv))
+			continue;
+		double s2 = 2 * F / (double)dof;
+		double zs = (q[PS] - C->p[PS]) / sqrt(s2 * inv[PS * np + PS]);
+		double zw = (fabs(q[PW]) - fabs(C->p[PW])) / sqrt(s2 * inv[PW * np + PW]);
+		if (!isfinite(zs) || !isfinite(zw))
+			continue;
+		z[n] = fabs(zs);
+		z[RD_BOOT_N + n] = fabs(zw);
+		n++;
+	}
+	*C->r = rsave;
+	if (n >= RD_BOOT_OK * RD_BOOT_N) {
+		double sc[2];
+		size_t iq = (size_t)ceil(0.95 * n) - 1;
+		for (int a = 0; a < 2; a++) {
+			double *za = z + a * RD_BOOT_N;
+			qsort(za, (size_t)n, sizeof *za, cmp_double);
+			int j = js[a];
+			double k = za[iq] / 1.959964, u = sqrt(lin[j * np + j]), uc = sqrt(C->cov[j * np + j]);
+			sc[a] = k * u > uc ? k * u / uc : 1;
+		}
+		for (int a = 0; a < 2; a++)
+			for (int b = 0; b < 2; b++)
+				C->cov[js[a] * np + js[b]] *= sc[a] * sc[b];
+	}
+	free(ys);
+	free(mod);
+	free(z);
+	return WHISKER_OK;
+}
+
 /* What the window holds: samples, clipped ones, residual rms, R^2. */
 static void rd_window_stats(const rd_fit *C)
 {
@@ -2682,6 +2770,10 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		                  C.p[PS], sqrt(C.cov[PS * C.P.np + PS]));
 	if (!st && C.oscillating)
 		rd_profile(&C, lin);
+	if (!st && C.oscillating)
+		st = rd_bootstrap_t(&C, lin);
+	if (st == WHISKER_ENOMEM)
+		whisker_fail(err, st, NULL, 0, NULL, "out of memory");
 	if (!st) {
 		rd_window_stats(&C);
 		rd_derived(&C);

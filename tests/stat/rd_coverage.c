@@ -1,14 +1,20 @@
 /* rd_coverage.c - the full coverage study of the ring-down fit (make
- * coverage; minutes, so not in make check): 200 seeded realisations per
- * corner, sampling 200 Hz, 2 kHz, 20 kHz x zeta 0.005, 0.05, 0.2, 0.5 x
- * SNR 10, 20, 40 dB (tests/stat/rd_coverage.h).  Prints one table row per
- * corner: coverage of the 95 % intervals of sigma, fd and zeta among the
- * oscillating fits, refused and exponential fits in % of all, the rms of
- * z = error/u and the worst |z|.
+ * coverage; minutes, so not in make check): 2000 seeded realisations per
+ * corner (-n), sampling 200 Hz, 2 kHz, 20 kHz x zeta 0.005, 0.05, 0.2,
+ * 0.5 x SNR 10, 20, 40 dB (tests/stat/rd_coverage.h).  Prints one table
+ * row per corner: coverage of the 95 % intervals of sigma, fd and zeta
+ * among the oscillating fits, the binomial sd of a coverage of 95 % over
+ * that many fits, refused and exponential fits in % of all, the rms of
+ * z = error/u and the worst |z|.  A corner is marked "out" when a
+ * coverage lies outside 93..97 %, and "beyond" when also more than 3
+ * binomial sd from 95 %.  Over 200 realisations the sd is 1.5 %: an
+ * estimator whose intervals cover exactly 95 % leaves a given coverage
+ * outside 93..97 % in 14 % of corners, so the band means something only
+ * over some 2000 (sd 0.49 %, the band +-4 sd).
  *
  * usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-v] [-d K]
  * -d K writes realisation K of the corner -c as a lab log (t, theta).
- * exits 1 when a corner's coverage lies outside 93..97 % (-n 200). */
+ * exits 1 when a corner's coverage lies outside 93..97 % (-n >= 200). */
 #include "rd_coverage.h"
 
 #include <string.h>
@@ -17,7 +23,7 @@ int main(int argc, char **argv)
 {
 	static const double fsv[] = { 200, 2000, 20000 }, zv[] = { 0.005, 0.05, 0.2, 0.5 },
 	                    sv[] = { 10, 20, 40 };
-	int n = 200, verbose = 0, one = 0, bad = 0, dump = -1;
+	int n = 2000, verbose = 0, one = 0, bad = 0, dump = -1;
 	rdc_corner c1 = { 0, 0, 0 };
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "-n") && i + 1 < argc) {
@@ -53,8 +59,8 @@ int main(int argc, char **argv)
 		free(y);
 		return 0;
 	}
-	printf("%8s %6s %4s %5s | %6s %6s %6s | %6s %6s %5s | %5s %5s %5s | %5s %5s %5s\n",
-	       "fs[Hz]", "zeta", "SNR", "n", "sigma%", "fd%", "zeta%", "refus%", "expo%", "other",
+	printf("%8s %6s %4s %5s | %6s %6s %6s %5s | %6s %6s %5s | %5s %5s %5s | %5s %5s %5s\n",
+	       "fs[Hz]", "zeta", "SNR", "n", "sigma%", "fd%", "zeta%", "sd%", "refus%", "expo%", "other",
 	       "zrms_s", "zrms_f", "zrms_z", "zmax_s", "zmax_f", "zmax_z");
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 4; b++)
@@ -65,15 +71,19 @@ int main(int argc, char **argv)
 				rdc_stats st = rdc_run(&c, n, t, y, nmax, verbose);
 				double cs = rdc_pct(st.cs, st.fits), cw = rdc_pct(st.cw, st.fits),
 				       cz = rdc_pct(st.cz, st.fits);
-				printf("%8g %6g %4g %5d | %6.1f %6.1f %6.1f | %6.1f %6.1f %5d | %5.2f %5.2f %5.2f | %5.1f %5.1f %5.1f%s\n",
-				       c.fs, c.zeta, c.snr, st.n, cs, cw, cz, rdc_pct(st.refused, st.n),
+				double sd = st.fits ? 100 * sqrt(0.95 * 0.05 / st.fits) : NAN;
+				int out = !(cs >= 93 && cs <= 97 && cw >= 93 && cw <= 97 && cz >= 93 && cz <= 97);
+				int beyond = out && !(fabs(cs - 95) <= 3 * sd && fabs(cw - 95) <= 3 * sd &&
+				                      fabs(cz - 95) <= 3 * sd);
+				printf("%8g %6g %4g %5d | %6.1f %6.1f %6.1f %5.2f | %6.1f %6.1f %5d | %5.2f %5.2f %5.2f | %5.1f %5.1f %5.1f%s%s\n",
+				       c.fs, c.zeta, c.snr, st.n, cs, cw, cz, sd, rdc_pct(st.refused, st.n),
 				       rdc_pct(st.expo, st.n), st.other,
 				       sqrt(st.zs2 / st.fits), sqrt(st.zw2 / st.fits), sqrt(st.zz2 / st.fits),
 				       st.zs_max, st.zw_max, st.zz_max,
-				       st.worst >= 0 && fmax(st.zs_max, fmax(st.zw_max, st.zz_max)) > 4 ? " !" : "");
+				       st.worst >= 0 && fmax(st.zs_max, fmax(st.zw_max, st.zz_max)) > 4 ? " !" : "",
+				       beyond ? " beyond" : out ? " out" : "");
 				fflush(stdout);
-				if (!(cs >= 93 && cs <= 97 && cw >= 93 && cw <= 97 && cz >= 93 && cz <= 97) ||
-				    st.other)
+				if (out || st.other)
 					bad++;
 				if (one)
 					goto done;

@@ -7,7 +7,8 @@
  * realisations at each of 200 Hz, 2 kHz and 20 kHz pooled: the same band
  * (before the profile-likelihood intervals, sigma covered 91.2 % of 525
  * fits, every miss below the truth: a skewed estimate over 3 periods,
- * which the linearised interval does not follow). */
+ * which the linearised interval does not follow).  At 200 Hz, zeta 0.2,
+ * 10 dB over 1000 realisations, fd in 93..97 %. */
 #include "tap.h"
 #include "../stat/rd_coverage.h"
 
@@ -38,6 +39,19 @@ int main(void)
 		ok(s.zs_max <= 6 && s.zw_max <= 6 && s.zz_max <= 6,
 		   "fs %g Hz, zeta %g, %g dB: worst |z| sigma %.2f, fd %.2f, zeta %.2f <= 6",
 		   c->fs, c->zeta, c->snr, s.zs_max, s.zw_max, s.zz_max);
+	}
+	{
+		/* a poor SNR over a few periods: the linearised u_fd, taken at
+		 * the estimate, is small where sigma is drawn low, and
+		 * error / u spread wider than the normal's (1000 realisations:
+		 * fd covered 92.6 %, rms z 1.09, before the bootstrap-t
+		 * calibration of the intervals) */
+		rdc_corner c = { 200, 0.2, 10 };
+		rdc_stats s = rdc_run(&c, 1000, t, y, nmax, 0);
+		double fw = (double)s.cw / s.fits, zw = sqrt(s.zw2 / s.fits);
+		ok(s.fits >= 750 && fw >= 0.93 && fw <= 0.97 && zw <= 1.07,
+		   "fs 200 Hz, zeta 0.2, 10 dB (1000 realisations): fd covered %.1f %% in 93..97 %%, rms z %.3f <= 1.07 (%d fits)",
+		   100 * fw, zw, s.fits);
 	}
 	{
 		static const double fsv[] = { 200, 2000, 20000 };
