@@ -677,6 +677,8 @@ typedef struct {
 	int sigma_drifts;          /* sigma changes along the record (W10)   */
 	int censored;              /* the clip levels censor most samples    */
 	double cov[FIT_MAXP * FIT_MAXP];
+	double rho, gcorr;         /* residual lag-1 autocorrelation; the   */
+	                           /* variance factor it gave the errors    */
 } rd_fit;
 
 /* Finite samples, strictly increasing time. */
@@ -1616,6 +1618,81 @@ static double rd_misfit(const rd_fit *C, size_t *at)
 	return worst;
 }
 
+
+#define RD_RUN_MIN 4        /* residual runs: stretches of 4, 8, 16, ...   */
+#define RD_RUN_MARGIN 2.0   /* samples; beyond sqrt(2 ln M) + 2 (M of them) */
+
+/* Does the model sit on one side of the data for a stretch where the
+ * decay stands above the noise?  A record that is not a free decay (a
+ * step of the baseline, a random walk, a push the release scan took for
+ * the release) can leave the fitted amplitude above the noise and the
+ * blocks of rd_misfit quiet while the residuals run: the largest
+ * |sum r| / (s sqrt(L (1 + rho)/(1 - rho))) over the M stretches of L =
+ * 4, 8, 16, ... samples (stride L/2) inside the first ln(A / 2 noise) /
+ * sigma seconds (at least a period); rho the lag-1 autocorrelation of
+ * the last quarter's residuals, s their rms.  For white residuals the
+ * largest of M such normal scores stays below sqrt(2 ln M) (the largest
+ * over 400 seeded ring-downs per corner: 2.9 .. 5.3); the limit adds
+ * RD_RUN_MARGIN.  Returns the score over the limit (> 1: a run), *at and
+ * *len the stretch; 0 where nothing applies, -1 out of memory. */
+static double rd_run_score(const rd_fit *C, size_t *at, size_t *len)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	size_t m = P->i1 - P->i0;
+	*at = P->i0;
+	*len = 0;
+	if (P->expo || m < 8 * RD_RUN_MIN)
+		return 0;
+	double A = hypot(p[PA], p[PB]), per = 2 * M_PI / fabs(p[PW]);
+	double nz = C->noise_w > 0 ? C->noise_w : sqrt(2 * C->F / (double)P->nobs);
+	double ta = A > 2 * nz ? log(A / (2 * nz)) / p[PS] : 0;
+	if (!(ta >= per))
+		ta = per;
+	size_t na = ta / P->dt + 1 < (double)m ? (size_t)(ta / P->dt) + 1 : m;
+	double *r = malloc((m + 1) * sizeof *r), mv[RD_MBLOCK];
+	if (!r)
+		return -1;
+	r[0] = 0;
+	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK) {
+		size_t k = P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK;
+		rd_model_run(P, p, t, i, k, mv);
+		for (size_t j = 0; j < k; j++)
+			r[i + j - P->i0 + 1] = C->clip && C->clip[i + j] ? 0 : y[i + j] - mv[j];
+	}
+	double sxy = 0, sxx = 0, s2 = 0;
+	size_t ns = 0;
+	for (size_t q = m - m / 4; q + 1 < m; q++) {
+		sxy += r[q + 1] * r[q + 2];
+		sxx += r[q + 1] * r[q + 1];
+	}
+	for (size_t q = 0; q < m; q++)
+		if (!(C->clip && C->clip[P->i0 + q])) {
+			s2 += r[q + 1] * r[q + 1];
+			ns++;
+		}
+	double rho = sxx > 0 ? sxy / sxx : 0;
+	rho = rho < 0 ? 0 : rho > 0.98 ? 0.98 : rho;
+	double sd = sqrt(s2 / (double)(ns ? ns : 1) * (1 + rho) / (1 - rho)), best = 0;
+	for (size_t q = 1; q <= m; q++)
+		r[q] += r[q - 1];
+	size_t M = 0;
+	for (size_t L = RD_RUN_MIN; L <= na; L *= 2)
+		for (size_t a = 0; a + L <= na; a += L / 2) {
+			double z = fabs(r[a + L] - r[a]) / (sd * sqrt((double)L));
+			M++;
+			if (z > best) {
+				best = z;
+				*at = P->i0 + a;
+				*len = L;
+			}
+		}
+	free(r);
+	if (!(sd > 0) || M < 2)
+		return 0;
+	return best / (sqrt(2 * log((double)M)) + RD_RUN_MARGIN);
+}
+
 #define RD_EXP_REL 0.1   /* exponential only when it fixes sigma to 10 % */
 #define RD_POOR_REL 0.5  /* at a poor SNR, sigma to 50 % at least        */
 
@@ -1655,6 +1732,16 @@ static whisker_status rd_misfit_check(rd_fit *C, whisker_error *err)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no trustworthy ring-down: the signal is clipped at %s, within %d rms (%g) of most of the fitted free decay: the sensor's range censors the noise, and a fit of the samples left is biased",
 		                    lv, RD_CENSOR_RMS, sqrt(2 * C->F / (double)C->P.nobs));
+	}
+	if (rd_poor_snr(C) && !getenv("NORUN")) {
+		size_t ra, rl;
+		double z = rd_run_score(C, &ra, &rl);
+		if (z < 0)
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
+		if (z > 1)
+			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+			                    "no trustworthy ring-down: the residuals of the free-decay model fitted from t = %g s stay on one side of the data over %zu samples from t = %g s (%.3g x the limit for noise): the record is not one free decay there (a step, a drift, a push)",
+			                    C->t[C->P.i0], rl, C->t[ra], z);
 	}
 	double ex = rd_poor_snr(C) ? rd_misfit(C, &at) : 0;
 	if (!(ex > 0))
@@ -2145,6 +2232,45 @@ static whisker_status rd_fit_exponential(rd_fit *C, whisker_error *err)
 }
 
 /* Covariance s^2 (J^T J)^-1 at the optimum. */
+#define RD_RHO_SIG 3 /* residual autocorrelation beyond 3 / sqrt(N) */
+#define RD_RHO_W10 2 /* W10 where it widens the variances 2-fold    */
+
+/* Lag-1 autocorrelation of the residuals over the window (0 where it is
+ * within RD_RHO_SIG / sqrt(N) of white noise's). */
+static double rd_resid_rho(const rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	double mv[RD_MBLOCK], prev = NAN, sxy = 0, sxx = 0;
+	size_t n = 0;
+	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK) {
+		size_t k = P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK;
+		rd_model_run(P, C->p, C->t, i, k, mv);
+		for (size_t j = 0; j < k; j++) {
+			if (C->clip && C->clip[i + j]) {
+				prev = NAN;
+				continue;
+			}
+			double e = C->y[i + j] - mv[j];
+			if (isfinite(prev)) {
+				sxy += e * prev;
+				sxx += prev * prev;
+				n++;
+			}
+			prev = e;
+		}
+	}
+	double rho = sxx > 0 ? sxy / sxx : 0;
+	if (!(n > 16) || !(rho > RD_RHO_SIG / sqrt((double)n)))
+		return 0;
+	return rho > 0.999 ? 0.999 : rho;
+}
+
+/* s^2 (J^T J)^-1, s^2 the residual variance; where the residuals are
+ * correlated (filtered or box-averaged sensor noise, a slow wobble) the
+ * errors of a decaying sinusoid scale with the noise's spectral density
+ * at fd: for lag-1 correlation rho (first-order autoregressive noise), by (1 - rho^2) /
+ * (1 - 2 rho cos(wd dt) + rho^2) over white noise of the same variance
+ * (whisker(7), RING-DOWN FIT); applied where that exceeds 1. */
 static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 {
 	int np = C->P.np;
@@ -2153,6 +2279,16 @@ static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 	if (fit_spd_inverse(C->H, np, C->cov))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "ring-down fit: singular covariance");
+	double rho = rd_resid_rho(C);
+	if (rho > 0) {
+		double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
+		double g = (1 - rho * rho) / (1 - 2 * rho * c + rho * rho);
+		if (g > 1) {
+			s2 *= g;
+			C->rho = rho;
+			C->gcorr = g;
+		}
+	}
 	for (int j = 0; j < np * np; j++)
 		C->cov[j] *= s2;
 	return WHISKER_OK;
@@ -2387,9 +2523,16 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 	whisker_rng_seed(&g, RD_BOOT_SEED);
 	whisker_rd_fit rsave = *C->r;
 	int n = 0;
+	/* the noise of the replicates: white, or first-order autoregressive with the residuals'
+	 * lag-1 autocorrelation where rd_covariance found it */
+	double rho = C->gcorr > 1 ? C->rho : 0, gc = C->gcorr > 1 ? C->gcorr : 1;
+	double sa = s * sqrt(1 - rho * rho);
 	for (int b = 0; b < RD_BOOT_N; b++) {
-		for (size_t i = P->i0; i < P->i1; i++)
-			ys[i] = mod[i - P->i0] + s * whisker_rng_normal(&g);
+		double e = s * whisker_rng_normal(&g);
+		for (size_t i = P->i0; i < P->i1; i++) {
+			ys[i] = mod[i - P->i0] + e;
+			e = rho * e + sa * whisker_rng_normal(&g);
+		}
 		rd_prob Q = *P;
 		Q.y = ys;
 		double q[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], inv[FIT_MAXP * FIT_MAXP], F;
@@ -2403,7 +2546,7 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 		}
 		if (fit_spd_inverse(H, np, inv))
 			continue;
-		double s2 = 2 * F / (double)dof;
+		double s2 = 2 * F / (double)dof * gc;
 		double zs = (q[PS] - C->p[PS]) / sqrt(s2 * inv[PS * np + PS]);
 		double zw = (fabs(q[PW]) - fabs(C->p[PW])) / sqrt(s2 * inv[PW * np + PW]);
 		if (!isfinite(zs) || !isfinite(zw))
@@ -2625,6 +2768,9 @@ static void rd_warnings(const rd_fit *C)
 		     r->peaks, r->peaks == 1 ? "" : "s");
 	if (osc && r->fs < RD_FS_FD * r->fd)
 		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, RD_FS_FD * r->fd);
+	if (C->gcorr > RD_RHO_W10)
+		ADDW("%sresiduals correlated (lag-1 autocorrelation %.3f): errors widened %.3g x for it",
+		     k ? "; " : "", C->rho, sqrt(C->gcorr));
 	if (k)
 		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
 #undef ADDW

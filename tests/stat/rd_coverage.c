@@ -1,7 +1,7 @@
 /* rd_coverage.c - the full coverage study of the ring-down fit (make
  * coverage; minutes, so not in make check): 2000 seeded realisations per
- * corner (-n), sampling 200 Hz, 2 kHz, 20 kHz x zeta 0.005, 0.05, 0.2,
- * 0.5 x SNR 10, 20, 40 dB (tests/stat/rd_coverage.h).  Prints one table
+ * corner (-n), sampling 200 Hz, 2 kHz, 20 kHz x zeta 0.005, 0.05, 0.1,
+ * 0.2, 0.3, 0.5 x SNR 10, 20, 40 dB (tests/stat/rd_coverage.h).  Prints one table
  * row per corner: coverage of the 95 % intervals of sigma, fd and zeta
  * among the oscillating fits, the binomial sd of a coverage of 95 % over
  * that many fits, refused and exponential fits in % of all, the rms of
@@ -21,7 +21,7 @@
 
 int main(int argc, char **argv)
 {
-	static const double fsv[] = { 200, 2000, 20000 }, zv[] = { 0.005, 0.05, 0.2, 0.5 },
+	static const double fsv[] = { 200, 2000, 20000 }, zv[] = { 0.005, 0.05, 0.1, 0.2, 0.3, 0.5 },
 	                    sv[] = { 10, 20, 40 };
 	int n = 2000, verbose = 0, one = 0, bad = 0, dump = -1;
 	rdc_corner c1 = { 0, 0, 0 };
@@ -63,7 +63,7 @@ int main(int argc, char **argv)
 	       "fs[Hz]", "zeta", "SNR", "n", "sigma%", "fd%", "zeta%", "sd%", "refus%", "expo%", "other",
 	       "zrms_s", "zrms_f", "zrms_z", "zmax_s", "zmax_f", "zmax_z");
 	for (int a = 0; a < 3; a++)
-		for (int b = 0; b < 4; b++)
+		for (int b = 0; b < 6; b++)
 			for (int s = 0; s < 3; s++) {
 				rdc_corner c = { fsv[a], zv[b], sv[s] };
 				if (one)

@@ -82,7 +82,7 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 }
 
 /* One corner over n realisations; verbose prints each fit. */
-static rdc_stats rdc_run(const rdc_corner *c, int n, double *t, double *y, size_t nmax,
+__attribute__((unused)) static rdc_stats rdc_run(const rdc_corner *c, int n, double *t, double *y, size_t nmax,
                          int verbose)
 {
 	rdc_stats s = { 0 };
