@@ -1855,6 +1855,7 @@ static size_t rd_censor(rd_fit *C)
 #define RD_SCAN_ALARM 40   /* against the free decay; alarm beyond 40     */
 #define RD_SCAN_GROWTH 30  /* or where the model grows backward by e^30   */
 #define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
+                           /* at a poor SNR (in full above it)            */
 #define RD_EXTEND_SE 3     /* an extension may move sigma, wd by 3 SE     */
 #define RD_SCAN_PASSES 5   /* scans and refits                            */
 
@@ -2011,6 +2012,15 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 	double cs = 0, inv[FIT_MAXP * FIT_MAXP];
 	size_t onset = C->s0, k = C->w0, run = (size_t)-1;
 	int found = 0, have_inv = !fit_spd_inverse(C->H, P->np, inv);
+	/* the backward scan judges the samples before the start by the
+	 * model's extrapolation, uncertain by rd_pred_var; a start a few
+	 * samples late (heavy damping, 12 samples a period) leaves a first
+	 * fit whose extrapolation is off by several noise sd at a good SNR,
+	 * which a capped variance took for a contact: the decay's most
+	 * telling samples were refused and fd covered in 88 % of seeded
+	 * records at 40 dB.  At a poor SNR the cap keeps the scan out of
+	 * contacts the noise hides. */
+	int poor = rd_poor_snr(C);
 
 	for (size_t i = C->s0; i-- > C->w0;) {
 		if (C->clip && C->clip[i] == 1) {
@@ -2033,7 +2043,8 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 		rd_model_at(P, p, tau, &m, &acc);
 		double z = (y[i] - m) / s, inc;
 		if (have_inv)
-			z /= sqrt(1 + fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED));
+			z /= sqrt(1 + (poor ? fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED) :
+			               rd_pred_var(P, p, inv, tau)));
 		inc = z * z - RD_SCAN_H;
 		if (!isfinite(inc))
 			inc = HUGE_VAL;
@@ -2482,13 +2493,17 @@ static void rd_start_spread(rd_fit *C)
 }
 
 #define RD_BOOT_N 200       /* bootstrap-t: replicates, ...                */
-#define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma ...         */
+#define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma, or the    */
+#define RD_BOOT_FEW 200     /* window holds < 200 samples (s^2 of few       */
+                            /* degrees of freedom, a model far from linear  */
+                            /* over the few samples that carry the decay), */
 #define RD_BOOT_MAXN 20000  /* ... over windows of <= 20000 samples         */
 #define RD_BOOT_OK 0.9      /* used when >= 90 % of the replicates refit    */
 #define RD_BOOT_SEED 0x5eedb0075eedULL /* fixed: the same log, the same u  */
 
-/* Where the decay is known to a few per cent or worse, its linearised
- * standard errors are estimated at the estimate: a sigma drawn low comes
+/* Where the decay is known to a few per cent or worse, or rests on a
+ * few samples, its linearised standard errors are estimated at the
+ * estimate (and from a residual variance of few degrees of freedom): a sigma drawn low comes
  * with a u_wd (~ sigma^3/2) drawn low, and error / u spreads wider than
  * the normal's (sd 1.1..1.2 at 10 dB and zeta 0.2).  Calibrate them by a
  * parametric bootstrap-t (whisker(7), RING-DOWN FIT): RD_BOOT_N records
@@ -2505,7 +2520,8 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 	rd_prob *P = &C->P;
 	int np = P->np, js[2] = { PS, PW };
 	size_t dof = P->nobs - (size_t)np;
-	if (P->expo || P->nobs > RD_BOOT_MAXN || !(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]))
+	if (P->expo || P->nobs > RD_BOOT_MAXN ||
+	    (!(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]) && P->nobs >= RD_BOOT_FEW))
 		return WHISKER_OK;
 	size_t m = P->i1 - P->i0;
 	double *ys = malloc(P->i1 * sizeof *ys), *mod = malloc(m * sizeof *mod);
