@@ -2493,17 +2493,13 @@ static void rd_start_spread(rd_fit *C)
 }
 
 #define RD_BOOT_N 200       /* bootstrap-t: replicates, ...                */
-#define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma, or the    */
-#define RD_BOOT_FEW 200     /* window holds < 200 samples (s^2 of few       */
-                            /* degrees of freedom, a model far from linear  */
-                            /* over the few samples that carry the decay), */
+#define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma ...         */
 #define RD_BOOT_MAXN 20000  /* ... over windows of <= 20000 samples         */
 #define RD_BOOT_OK 0.9      /* used when >= 90 % of the replicates refit    */
 #define RD_BOOT_SEED 0x5eedb0075eedULL /* fixed: the same log, the same u  */
 
-/* Where the decay is known to a few per cent or worse, or rests on a
- * few samples, its linearised standard errors are estimated at the
- * estimate (and from a residual variance of few degrees of freedom): a sigma drawn low comes
+/* Where the decay is known to a few per cent or worse, its linearised
+ * standard errors are estimated at the estimate: a sigma drawn low comes
  * with a u_wd (~ sigma^3/2) drawn low, and error / u spreads wider than
  * the normal's (sd 1.1..1.2 at 10 dB and zeta 0.2).  Calibrate them by a
  * parametric bootstrap-t (whisker(7), RING-DOWN FIT): RD_BOOT_N records
@@ -2520,8 +2516,7 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 	rd_prob *P = &C->P;
 	int np = P->np, js[2] = { PS, PW };
 	size_t dof = P->nobs - (size_t)np;
-	if (P->expo || P->nobs > RD_BOOT_MAXN ||
-	    (!(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]) && P->nobs >= RD_BOOT_FEW))
+	if (P->expo || P->nobs > RD_BOOT_MAXN || !(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]))
 		return WHISKER_OK;
 	size_t m = P->i1 - P->i0;
 	double *ys = malloc(P->i1 * sizeof *ys), *mod = malloc(m * sizeof *mod);
