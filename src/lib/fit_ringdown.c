@@ -1855,7 +1855,6 @@ static size_t rd_censor(rd_fit *C)
 #define RD_SCAN_ALARM 40   /* against the free decay; alarm beyond 40     */
 #define RD_SCAN_GROWTH 30  /* or where the model grows backward by e^30   */
 #define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
-                           /* at a poor SNR (in full above it)            */
 #define RD_EXTEND_SE 3     /* an extension may move sigma, wd by 3 SE     */
 #define RD_SCAN_PASSES 5   /* scans and refits                            */
 
@@ -2012,15 +2011,6 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 	double cs = 0, inv[FIT_MAXP * FIT_MAXP];
 	size_t onset = C->s0, k = C->w0, run = (size_t)-1;
 	int found = 0, have_inv = !fit_spd_inverse(C->H, P->np, inv);
-	/* the backward scan judges the samples before the start by the
-	 * model's extrapolation, uncertain by rd_pred_var; a start a few
-	 * samples late (heavy damping, 12 samples a period) leaves a first
-	 * fit whose extrapolation is off by several noise sd at a good SNR,
-	 * which a capped variance took for a contact: the decay's most
-	 * telling samples were refused and fd covered in 88 % of seeded
-	 * records at 40 dB.  At a poor SNR the cap keeps the scan out of
-	 * contacts the noise hides. */
-	int poor = rd_poor_snr(C);
 
 	for (size_t i = C->s0; i-- > C->w0;) {
 		if (C->clip && C->clip[i] == 1) {
@@ -2043,8 +2033,7 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 		rd_model_at(P, p, tau, &m, &acc);
 		double z = (y[i] - m) / s, inc;
 		if (have_inv)
-			z /= sqrt(1 + (poor ? fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED) :
-			               rd_pred_var(P, p, inv, tau)));
+			z /= sqrt(1 + fmin(rd_pred_var(P, p, inv, tau), RD_SCAN_PRED));
 		inc = z * z - RD_SCAN_H;
 		if (!isfinite(inc))
 			inc = HUGE_VAL;
