@@ -160,6 +160,8 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "--arm must be positive");
 	else if (isfinite(o->uK_rel) && !isfinite(o->K))
 		st = cli_bad(c, "--u-stiffness %g%%: a relative uncertainty needs --stiffness", 100 * o->uK_rel);
+	else if (isfinite(o->uK) && !isfinite(o->K))
+		st = cli_bad(c, "--u-stiffness is the uncertainty of --stiffness, which is not given (it would be ignored)");
 	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 

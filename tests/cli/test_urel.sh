@@ -85,4 +85,6 @@ is_rel "$(csv_get jr.csv u_B)" "$(csv_get ja.csv u_B)" 1e-12 "whisker-fit --u-in
 is_rel "$(csv_get kr.csv u_J_eff)" "$(csv_get ka.csv u_J_eff)" 1e-12 "whisker-fit --u-stiffness 5% = 0.18 N m/rad of --stiffness 3.6"
 expect_fail 64 "a relative uncertainty needs --stiffness" "--u-stiffness 5% without --stiffness" -- \
 	"$F" impulse --u-stiffness 5% "$DATA/impulse-ef10.csv"
+expect_fail 64 "uncertainty of --stiffness, which is not given" "--u-stiffness 0.01 without --stiffness (was ignored, exit 0)" -- \
+	"$F" impulse --u-stiffness 0.01 "$DATA/impulse-ef10.csv"
 done_testing
