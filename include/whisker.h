@@ -409,6 +409,10 @@ typedef struct {
 	void *ctx;
 	whisker_design row_base;
 	char row_preset[64];
+	/* the row's u_NAME cells written "P%" (relative): P/100, their u[]
+	 * left 0 for the caller to make absolute on the row's final design
+	 * (whisker_uncertainty_relative); NAN for absolute cells */
+	double u_rel[WHISKER_MAX_PARAMS];
 } whisker_design_map;
 /* Map the columns of csv's header (the callbacks and base stay). */
 whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,

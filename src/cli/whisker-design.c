@@ -661,10 +661,10 @@ static whisker_status batch_row(void *ctx, whisker_csv *csv, whisker_writer *w,
 		o->u_known = 1;
 	}
 	if (st == WHISKER_OK) {
-		/* a row's u_NAME cell wins over --u-NAME P% */
+		/* a row's u_NAME cell (absolute, or "P%") wins over --u-NAME P% */
 		double rel[MAX_PARAMS];
 		for (size_t id = 0; id < MAX_PARAMS; id++)
-			rel[id] = o->map.u_col[id] >= 0 ? NAN : o->u_rel[id];
+			rel[id] = o->map.u_col[id] >= 0 ? o->map.u_rel[id] : o->u_rel[id];
 		st = evaluate(o, &d, o->b_target ? &t : NULL, w && o->b_unc ? u : NULL, rel, !w, &r, err);
 	}
 	if (st != WHISKER_OK)

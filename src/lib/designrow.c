@@ -225,6 +225,7 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 	for (size_t id = 0; id < WHISKER_MAX_PARAMS; id++) {
 		m->param_col[id] = m->u_col[id] = -1;
 		m->u_scale[id] = 1;
+		m->u_rel[id] = NAN;
 	}
 	for (size_t col = 0; col < nc; col++) {
 		const char *name = whisker_csv_colname(csv, col);
@@ -325,7 +326,28 @@ whisker_status whisker_design_map_row(whisker_design_map *m, whisker_csv *csv,
 		if (!u)
 			continue;
 		u[id] = m->u_base ? m->u_base[id] : 0;
+		m->u_rel[id] = NAN;
 		if (m->u_col[id] >= 0) {
+			const char *f = whisker_csv_field(csv, (size_t)m->u_col[id]);
+			size_t len = whisker_csv_field_len(csv, (size_t)m->u_col[id]);
+			while (len && (f[len - 1] == ' ' || f[len - 1] == '\t'))
+				len--;
+			if (len > 1 && f[len - 1] == '%') {
+				/* "10%": of the value the row's design has */
+				double pct;
+				if (whisker_parse_double_n(f, len - 1, &pct) != 0 || !isfinite(pct))
+					return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+					                    whisker_csv_colraw(csv, (size_t)m->u_col[id]),
+					                    "not a relative uncertainty: \"%.*s\" (write P%%, e.g. 10%%)",
+					                    (int)(len < 40 ? len : 40), f);
+				if (pct < 0)
+					return whisker_fail(err, WHISKER_EDATA, whisker_csv_path(csv), whisker_csv_line(csv),
+					                    whisker_csv_colraw(csv, (size_t)m->u_col[id]),
+					                    "an uncertainty must not be negative");
+				m->u_rel[id] = pct / 100;
+				u[id] = 0;
+				continue;
+			}
 			if ((st = whisker_csv_number(csv, (size_t)m->u_col[id], &u[id], err)))
 				return st;
 			u[id] *= m->u_scale[id];

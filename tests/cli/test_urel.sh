@@ -62,6 +62,23 @@ printf 'modulus[kPa],u_modulus\n30,1\n' >rowu.csv
 "$D" --preset EF10 --u-modulus 10% rowu.csv >rowu.out 2>/dev/null
 is_rel "$(csv_get rowu.out u_k1)" "$(awk -v k="$(csv_get rowu.out k1)" 'BEGIN { printf "%.17g", k / 30 }')" 1e-9 \
 	"a u_modulus cell of 1 kPa replaces the 10 %"
+# a u_ cell may itself be relative: "10%" of the row's value, wherever it
+# came from (the row's modulus, or the preset's for a row without one)
+printf 'name,modulus[kPa],u_modulus\na,30,10%%\nb,40, 5%% \n' >rowr.csv
+printf 'name,modulus[kPa],u_modulus\na,30,3\nb,40,2\n' >rowa.csv
+"$D" --preset EF10 rowr.csv >rowr.out 2>/dev/null; ok $? "u_modulus cells 10% and 5%"
+"$D" --preset EF10 rowa.csv >rowa.out 2>/dev/null
+for r in 1 2; do
+	is_rel "$(csv_get rowr.out u_k1 $r)" "$(csv_get rowa.out u_k1 $r)" 1e-12 "row $r: a relative u_modulus cell = the same absolute cell"
+done
+printf 'name,length[mm],u_modulus\na,150,10%%\n' >rowp.csv
+"$D" --preset EF10 rowp.csv >rowp.out 2>/dev/null
+"$D" --preset EF10 --length 150mm --u-modulus 10% >optp.out 2>/dev/null
+is_rel "$(csv_get rowp.out u_fn)" "$(csv_get optp.out u_fn)" 1e-12 "a u_modulus cell of 10% in a row without modulus: of the preset's"
+printf 'name,modulus[kPa],u_modulus\na,30,-5%%\n' >rown.csv
+expect_fail 65 "an uncertainty must not be negative" "u_modulus cell -5%" -- "$D" --preset EF10 rown.csv
+printf 'name,modulus[kPa],u_modulus\na,30,abc%%\n' >rowb.csv
+expect_fail 65 "not a relative uncertainty" "u_modulus cell abc%" -- "$D" --preset EF10 rowb.csv
 # each sweep point
 "$D" --preset EF10 --u-modulus 10% --sweep modulus=10e3:30e3:3 >sw.out 2>/dev/null; ok $? "a sweep with --u-modulus 10%"
 is_rel "$(csv_get sw.out u_k1 3)" "$(awk -v k="$(csv_get sw.out k1 3)" 'BEGIN { printf "%.17g", 0.1 * k }')" 1e-9 \
