@@ -12,8 +12,12 @@
  * outside 93..97 % in 14 % of corners, so the band means something only
  * over some 2000 (sd 0.49 %, the band +-4 sd).
  *
- * usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-v] [-d K]
+ * usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-v] [-d K]
  * -d K writes realisation K of the corner -c as a lab log (t, theta).
+ * -p SPP draws fn within 10 % of fs/SPP in every corner (coarse sampling:
+ * at 8 to 12 samples a period and zeta 0.3, fd was covered in 88 to 91 %
+ * even at 40 dB when this option was added: the backward scan takes a
+ * late first fit's misfit of the first free samples for a contact).
  * exits 1 when a corner's coverage lies outside 93..97 % (-n >= 200). */
 #include "rd_coverage.h"
 
@@ -24,7 +28,8 @@ int main(int argc, char **argv)
 	static const double fsv[] = { 200, 2000, 20000 }, zv[] = { 0.005, 0.05, 0.1, 0.2, 0.3, 0.5 },
 	                    sv[] = { 10, 20, 40 };
 	int n = 2000, verbose = 0, one = 0, bad = 0, dump = -1;
-	rdc_corner c1 = { 0, 0, 0 };
+	double spp = 0;
+	rdc_corner c1 = { 0, 0, 0, 0 };
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "-n") && i + 1 < argc) {
 			n = atoi(argv[++i]);
@@ -34,15 +39,22 @@ int main(int argc, char **argv)
 				return 64;
 			}
 			one = 1;
+		} else if (!strcmp(argv[i], "-p") && i + 1 < argc) {
+			spp = atof(argv[++i]);
+			if (!(spp >= 2)) {
+				fprintf(stderr, "rd_coverage: -p SPP: at least 2 samples a period\n");
+				return 64;
+			}
 		} else if (!strcmp(argv[i], "-d") && i + 1 < argc) {
 			dump = atoi(argv[++i]);
 		} else if (!strcmp(argv[i], "-v")) {
 			verbose = 1;
 		} else {
-			fprintf(stderr, "usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-v]\n");
+			fprintf(stderr, "usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-v] [-d K]\n");
 			return 64;
 		}
 	}
+	c1.spp = spp;
 	size_t nmax = 1u << 20;
 	double *t = malloc(nmax * sizeof *t), *y = malloc(nmax * sizeof *y);
 	if (!t || !y)
@@ -65,7 +77,7 @@ int main(int argc, char **argv)
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 6; b++)
 			for (int s = 0; s < 3; s++) {
-				rdc_corner c = { fsv[a], zv[b], sv[s] };
+				rdc_corner c = { fsv[a], zv[b], sv[s], spp };
 				if (one)
 					c = c1;
 				rdc_stats st = rdc_run(&c, n, t, y, nmax, verbose);

@@ -4,7 +4,8 @@
  *
  * Realisation k of a corner draws, from its own seed:
  *  - fn log-uniform in the corner's band (200 Hz: 4..10 Hz, 2 kHz:
- *    10..100 Hz, 20 kHz: 20..1000 Hz; 20 to 1000 samples per period);
+ *    10..100 Hz, 20 kHz: 20..1000 Hz; 20 to 1000 samples per period),
+ *    or, with spp > 0, within 10 % of fs/spp (coarse sampling);
  *  - the record: a pre-trigger stretch of 0..0.3 of the decay's length,
  *    then L/sigma with L uniform in 3..8 time constants (at most 50..400
  *    periods for light damping, at least 3 periods for heavy damping);
@@ -24,6 +25,8 @@
 
 typedef struct {
 	double fs, zeta, snr;
+	double spp; /* > 0: fn within 10 % of fs/spp (samples per period)
+	             * instead of the sampling rate's band                 */
 } rdc_corner;
 
 typedef struct {
@@ -52,8 +55,12 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 	synth_rng g;
 	double lo, hi;
 	synth_seed(&g, 0x5eed0000ULL + (uint64_t)k * 7919 +
-	           (uint64_t)(c->fs * 13 + c->zeta * 1e5 + c->snr * 101));
+	           (uint64_t)(c->fs * 13 + c->zeta * 1e5 + c->snr * 101 + c->spp * 7));
 	rdc_band(c->fs, &lo, &hi);
+	if (c->spp > 0) {
+		lo = c->fs / c->spp / 1.1;
+		hi = c->fs / c->spp * 1.1;
+	}
 	synth_ringdown_p p;
 	p.fs = c->fs;
 	p.fn = exp(log(lo) + (log(hi) - log(lo)) * synth_uniform(&g));
