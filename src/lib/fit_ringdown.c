@@ -653,6 +653,7 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 #define RD_R2_MIN 0.99        /* W10: R^2 below this                        */
 #define RD_PEAKS_MIN 5        /* W10: fewer ring-down peaks than this       */
 #define RD_FS_FD 20           /* W10: sampling below 20 fd                  */
+#define RD_COARSE_ZETA 0.1    /* ... severe with zeta above 0.1             */
 #define RD_SETTLE 0.02        /* default settling fraction for ts_eps       */
 
 /* One fit's state, passed from phase to phase. */
@@ -2766,13 +2767,19 @@ static void rd_warnings(const rd_fit *C)
 	if (osc && r->peaks < RD_PEAKS_MIN)
 		ADDW("%sonly %d ring-down peak%s above the noise (< 5)", k ? "; " : "",
 		     r->peaks, r->peaks == 1 ? "" : "s");
-	if (osc && r->fs < RD_FS_FD * r->fd)
-		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz", k ? "; " : "", r->fs, RD_FS_FD * r->fd);
+	/* below 20 samples a period with zeta > 0.1 the start of the decay,
+	 * found to a sample, costs more than the errors carry: fd covered
+	 * in 86..93 % of seeded records at 10 samples a period even at
+	 * 40 dB (rd_coverage -p 10): severe */
+	int coarse = osc && r->fs < RD_FS_FD * r->fd, sev = coarse && r->zeta > RD_COARSE_ZETA;
+	if (coarse)
+		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz%s", k ? "; " : "", r->fs, RD_FS_FD * r->fd,
+		     sev ? " (with zeta > 0.1: sigma and fd errors too small)" : "");
 	if (C->gcorr > RD_RHO_W10)
 		ADDW("%sresiduals correlated (lag-1 autocorrelation %.3f): errors widened %.3g x for it",
 		     k ? "; " : "", C->rho, sqrt(C->gcorr));
 	if (k)
-		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);
+		whisker_warn(&r->warn, WHISKER_W10, sev, "%s: do not trust the fit", buf);
 #undef ADDW
 	if (isfinite(o->J) && (o->J_from_geometry || !o->medium_known))
 		whisker_warn(&r->warn, WHISKER_W12, 0,
