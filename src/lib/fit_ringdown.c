@@ -1203,6 +1203,15 @@ static void rd_model_at(const rd_prob *P, const double *p, double tau,
 static void rd_model_run(const rd_prob *P, const double *p, const double *t,
                          size_t i, size_t k, double *m);
 
+/* The fitted model at every sample of the window [i0, i1) into m[0 ..
+ * i1 - i0), block by block from i0. */
+static void rd_model_window(const rd_fit *C, double *m)
+{
+	const rd_prob *P = &C->P;
+	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK)
+		rd_model_run(P, C->p, C->t, i, P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK, m + (i - P->i0));
+}
+
 #define RD_TRIM_GAIN 10  /* a head trimmed when baseline-then-model beats */
                          /* the model by 2 ln N + 10 noise variances      */
 #define RD_TRIM_TRIES 2
@@ -1639,7 +1648,7 @@ static double rd_misfit(const rd_fit *C, size_t *at)
 static double rd_run_score(const rd_fit *C, size_t *at, size_t *len)
 {
 	const rd_prob *P = &C->P;
-	const double *t = C->t, *y = C->y, *p = C->p;
+	const double *y = C->y, *p = C->p;
 	size_t m = P->i1 - P->i0;
 	*at = P->i0;
 	*len = 0;
@@ -1651,16 +1660,13 @@ static double rd_run_score(const rd_fit *C, size_t *at, size_t *len)
 	if (!(ta >= per))
 		ta = per;
 	size_t na = ta / P->dt + 1 < (double)m ? (size_t)(ta / P->dt) + 1 : m;
-	double *r = malloc((m + 1) * sizeof *r), mv[RD_MBLOCK];
+	double *r = malloc((m + 1) * sizeof *r);
 	if (!r)
 		return -1;
 	r[0] = 0;
-	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK) {
-		size_t k = P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK;
-		rd_model_run(P, p, t, i, k, mv);
-		for (size_t j = 0; j < k; j++)
-			r[i + j - P->i0 + 1] = C->clip && C->clip[i + j] ? 0 : y[i + j] - mv[j];
-	}
+	rd_model_window(C, r + 1);
+	for (size_t q = 0; q < m; q++)
+		r[q + 1] = C->clip && C->clip[P->i0 + q] ? 0 : y[P->i0 + q] - r[q + 1];
 	double sxy = 0, sxx = 0, s2 = 0;
 	size_t ns = 0;
 	for (size_t q = m - m / 4; q + 1 < m; q++) {
@@ -2517,8 +2523,7 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 		free(z);
 		return WHISKER_ENOMEM;
 	}
-	for (size_t i = P->i0; i < P->i1; i += RD_MBLOCK)
-		rd_model_run(P, C->p, C->t, i, P->i1 - i < RD_MBLOCK ? P->i1 - i : RD_MBLOCK, mod + (i - P->i0));
+	rd_model_window(C, mod);
 	double s = sqrt(2 * C->F / (double)dof);
 	whisker_rng g;
 	whisker_rng_seed(&g, RD_BOOT_SEED);

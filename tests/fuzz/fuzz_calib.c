@@ -121,11 +121,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		rc = run_apply(&o);
 	else
 		rc = run_report(&o);
-	if (rc != 0 && rc != 1 && rc != 64 && rc != 65 && rc != 66 && rc != 74)
-		abort(); /* 70: an internal error; others undocumented */
-	if (rc == 0 && !(sel & 64))
-		fuzz_check_csv(out);
-	else if (rc != 0 && access(out, F_OK) == 0)
-		abort(); /* a failed run leaves no output */
+	fuzz_check_run(rc, out, !(sel & 64));
 	return 0;
 }

@@ -84,4 +84,18 @@ static inline void fuzz_check_csv(const char *path)
 	}
 }
 
+/* The end of an end-to-end run of a program's main path: abort() on an
+ * exit status whisker(7) does not document (70 is an internal error),
+ * when a successful run's output shows nan or inf (check_csv), or when a
+ * failed run left its output file behind. */
+static inline void fuzz_check_run(int rc, const char *out, int check_csv)
+{
+	if (rc != 0 && rc != 1 && rc != 64 && rc != 65 && rc != 66 && rc != 74)
+		abort();
+	if (rc == 0 && check_csv)
+		fuzz_check_csv(out);
+	else if (rc != 0 && access(out, F_OK) == 0)
+		abort();
+}
+
 #endif
