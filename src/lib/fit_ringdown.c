@@ -680,6 +680,9 @@ typedef struct {
 	double cov[FIT_MAXP * FIT_MAXP];
 	double rho, gcorr;         /* residual lag-1 autocorrelation; the   */
 	                           /* variance factor it gave the errors    */
+	const double *seed;        /* a replicate's (sigma, wd) to start the */
+	                           /* oscillating fits from (rd_bootstrap_full) */
+	int full;                  /* errors from replicates of the whole fit */
 } rd_fit;
 
 /* Finite samples, strictly increasing time. */
@@ -1777,7 +1780,8 @@ static int rd_estimate_osc(rd_fit *C, whisker_status *st)
 	double us = 0, dw = 0, s1 = NAN;
 
 	*st = WHISKER_OK;
-	for (int it = 0; it < 2; it++) {
+	/* a replicate of a fit: from the fit's values (the basin is known) */
+	for (int it = C->seed ? 2 : 0; it < 2; it++) {
 		rd_demod D;
 		if (demodulate(P, w, C->base, 0, C->noise, &D) < 0) {
 			*st = WHISKER_ENOMEM;
@@ -1792,6 +1796,10 @@ static int rd_estimate_osc(rd_fit *C, whisker_status *st)
 	}
 	P->expo = 0;
 	P->np = P->drift ? 6 : 5;
+	if (C->seed) {
+		sg = C->seed[PS];
+		w = fabs(C->seed[PW]);
+	}
 	rd_prob S = grid_problem(P);
 	/* sigma unknown (heavy damping, short record): best of a grid */
 	if (!(sg > 0) || !isfinite(sg)) {
@@ -2773,13 +2781,17 @@ static void rd_warnings(const rd_fit *C)
 		ADDW("%sonly %d ring-down peak%s above the noise (< 5)", k ? "; " : "",
 		     r->peaks, r->peaks == 1 ? "" : "s");
 	/* below 20 samples a period with zeta > 0.1 the start of the decay,
-	 * found to a sample, costs more than the errors carry: fd covered
-	 * in 86..93 % of seeded records at 10 samples a period even at
-	 * 40 dB (rd_coverage -p 10): severe */
-	int coarse = osc && r->fs < RD_FS_FD * r->fd, sev = coarse && r->zeta > RD_COARSE_ZETA;
+	 * found to a sample, costs more than a fixed window's errors carry
+	 * (fd covered in 86..93 % of seeded records at 10 samples a period
+	 * even at 40 dB, rd_coverage -p 10): severe, unless the errors come
+	 * from replicates of the whole fit (rd_bootstrap_full) and the SNR
+	 * is good (at a poor SNR sigma is still covered in 80..95 % only) */
+	int coarse = osc && r->fs < RD_FS_FD * r->fd;
+	int sev = coarse && r->zeta > RD_COARSE_ZETA && (!C->full || rd_poor_snr(C));
 	if (coarse)
 		ADDW("%ssampling %.4g Hz is below 20 fd = %.4g Hz%s", k ? "; " : "", r->fs, RD_FS_FD * r->fd,
-		     sev ? " (with zeta > 0.1: sigma and fd errors too small)" : "");
+		     !sev ? "" : C->full ? " (with zeta > 0.1 at this noise: sigma and fd errors too small)" :
+		     " (with zeta > 0.1: sigma and fd errors too small)");
 	if (C->gcorr > RD_RHO_W10)
 		ADDW("%sresiduals correlated (lag-1 autocorrelation %.3f): errors widened %.3g x for it",
 		     k ? "; " : "", C->rho, sqrt(C->gcorr));
@@ -2869,6 +2881,198 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
 	return st;
 }
 
+/* The fit up to its linearised covariance (in C->cov; also what a
+ * replicate of the whole procedure runs, rd_bootstrap_full): window,
+ * clipping, the first start, the fit extended back to the release, the
+ * later-start, head-trim and misfit checks, and the refusal of a decay
+ * not determined at a poor SNR.  C->t, y, n, o, r set; lin: the
+ * covariance before the start-choice spread; frees nothing (rd_fit_free). */
+static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
+{
+	const whisker_rd_opts *o_in = C->o;
+	whisker_status st = rd_window(C, err);
+	if (!st)
+		st = rd_clipping(C, err);
+	if (!st)
+		st = rd_free_decay(C, err);
+	int fitting = !st;
+	if (!st)
+		st = rd_fit_from(C, C->s0, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_retry_later(C, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_trim_start(C, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_later_check(C, err);
+	if (!st && !isfinite(o_in->t_from))
+		st = rd_misfit_check(C, err);
+	/* too few samples left to fit once the clipped ones are out: the
+	 * record is valid, its ring-down not identifiable */
+	if (fitting && st == WHISKER_EDATA && err) {
+		char m[sizeof err->msg];
+		snprintf(m, sizeof m, "%s", err->msg);
+		whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL, "no identifiable ring-down: %s", m);
+	}
+	if (fitting && st == WHISKER_EDATA)
+		st = WHISKER_ENOSOLUTION;
+	if (!st)
+		st = rd_covariance(C, err);
+	memcpy(lin, C->cov, FIT_MAXP * FIT_MAXP * sizeof *lin);
+	if (!st)
+		rd_start_spread(C);
+	/* at a poor SNR a sigma known to no better than half its value is
+	 * a fit that locked onto what it could (a contact's edge, a slow
+	 * wobble), and its wd is no better */
+	if (!st && C->oscillating && !isfinite(o_in->t_from) && rd_poor_snr(C) &&
+	    !(sqrt(C->cov[PS * C->P.np + PS]) <= RD_POOR_REL * C->p[PS]))
+		st = whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                  "no identifiable ring-down: at this noise the decay is not determined (sigma = %.4g +- %.2g 1/s)",
+		                  C->p[PS], sqrt(C->cov[PS * C->P.np + PS]));
+	return st;
+}
+
+static void rd_fit_free(rd_fit *C)
+{
+	free(C->clip);
+	free(C->lpk);
+	C->clip = NULL;
+	C->lpk = NULL;
+}
+
+static void rd_profile(rd_fit *C, const double *lin);
+
+#define RD_FULL_ZETA 0.05  /* whole-fit replicates below 20 fd, zeta > 0.05, */
+#define RD_FULL_MAXN 20000 /* the start automatic, the window <= 20000       */
+#define RD_FULL_N 200      /* replicates                                     */
+
+/* Below 20 samples a period with some damping the first period carries
+ * much of the information, and the start the fit chose from the data
+ * (rd_release_scan and its refinement, the head trim, found to a sample)
+ * moves sigma and wd by more than a fixed window's errors say (fd
+ * covered in 86..93 % at 10 samples a period even at 40 dB).  Calibrate
+ * the errors by a bootstrap-t of the whole procedure (whisker(7),
+ * RING-DOWN FIT): RD_FULL_N records that keep the samples before the
+ * detected release and carry the fitted model (extended back to the
+ * release) plus noise of the residual rms (white, or first-order
+ * autoregressive as rd_covariance found) from there on, each fitted as
+ * the record was (start choice, checks and refusals included; the
+ * oscillating fits start from the fit's sigma and wd, the basin being
+ * known, instead of the grid); k = the 95th percentile of |sigma* -
+ * sigma| / u*(sigma) over the replicates that were fitted, / 1.96 (u*
+ * the replicate's own linearised error), at least 1.  u(sigma) becomes k
+ * times the linearised one, or the profile interval's where wider (the
+ * replicates carry the start-choice spread, which rd_start_spread
+ * approximated); wd alike.  Used when a quarter of the replicates or
+ * more were fitted.  Deterministic: a fixed seed.  *done: the replicates
+ * decided. */
+static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
+{
+	rd_prob *P = &C->P;
+	int np = P->np, js[2] = { PS, PW };
+	*done = 0;
+	if (P->expo || isfinite(C->o->t_from) || P->i1 - P->i0 > RD_FULL_MAXN ||
+	    !(C->p[PS] > RD_FULL_ZETA * hypot(C->p[PS], C->p[PW])) ||
+	    !(2 * M_PI / P->dt < RD_FS_FD * fabs(C->p[PW])))
+		return WHISKER_OK;
+	for (size_t i = P->i0; C->clip && i < P->i1; i++)
+		if (C->clip[i])
+			return WHISKER_OK;
+	size_t m = P->i1 - P->i0, dof = P->nobs - (size_t)np;
+	double *ys = malloc(C->n * sizeof *ys), *mod = malloc(m * sizeof *mod);
+	double *z = malloc(2 * RD_FULL_N * sizeof *z);
+	if (!ys || !mod || !z) {
+		free(ys);
+		free(mod);
+		free(z);
+		return WHISKER_ENOMEM;
+	}
+	memcpy(ys, C->y, C->n * sizeof *ys);
+	rd_model_window(C, mod);
+	/* the replicates' free decay starts at the detected release, the
+	 * model extended back to it (unless it grows beyond the window's
+	 * extremes there) */
+	size_t r0 = P->i0;
+	double mb0[RD_MBLOCK];
+	if (C->irel < P->i0 && C->irel >= C->w0 && P->i0 - C->irel <= RD_MBLOCK) {
+		double mb[RD_MBLOCK], c = C->p[PC], lim = 1.5 * fmax(C->ymax - c, c - C->ymin);
+		size_t k = P->i0 - C->irel;
+		rd_model_run(P, C->p, C->t, C->irel, k, mb);
+		int okb = 1;
+		for (size_t j = 0; j < k; j++)
+			okb &= fabs(mb[j] - c) <= lim;
+		if (okb) {
+			memcpy(mb0, mb, k * sizeof *mb);
+			r0 = C->irel;
+		}
+	}
+	double s = sqrt(2 * C->F / (double)dof);
+	double rho = C->gcorr > 1 ? C->rho : 0, sa = s * sqrt(1 - rho * rho);
+	whisker_rng g;
+	whisker_rng_seed(&g, RD_BOOT_SEED);
+	int n = 0;
+	whisker_status st = WHISKER_OK;
+	for (int b = 0; b < RD_FULL_N; b++) {
+		double e = s * whisker_rng_normal(&g);
+		for (size_t i = r0; i < P->i1; i++) {
+			ys[i] = (i < P->i0 ? mb0[i - r0] : mod[i - P->i0]) + e;
+			e = rho * e + sa * whisker_rng_normal(&g);
+		}
+		rd_fit D;
+		whisker_rd_fit rr;
+		whisker_error e2;
+		double l2[FIT_MAXP * FIT_MAXP];
+		memset(&D, 0, sizeof D);
+		memset(&rr, 0, sizeof rr);
+		whisker_error_clear(&e2);
+		D.t = C->t; D.y = ys; D.n = C->n; D.o = C->o; D.r = &rr; D.seed = C->p;
+		whisker_status s2 = rd_run(&D, l2, &e2);
+		if (s2 == WHISKER_ENOMEM || s2 == WHISKER_EINTERNAL) {
+			rd_fit_free(&D);
+			st = s2;
+			break;
+		}
+		if (!s2 && D.oscillating && !D.P.expo && D.P.np == np) {
+			double zs = (D.p[PS] - C->p[PS]) / sqrt(l2[PS * np + PS]);
+			double zw = (fabs(D.p[PW]) - fabs(C->p[PW])) / sqrt(l2[PW * np + PW]);
+			if (isfinite(zs) && isfinite(zw)) {
+				z[n] = fabs(zs);
+				z[RD_FULL_N + n] = fabs(zw);
+				n++;
+			}
+		}
+		rd_fit_free(&D);
+	}
+	if (!st && n >= RD_FULL_N / 4) {
+		double sc[2];
+		size_t iq = (size_t)ceil(0.95 * n) - 1;
+		for (int a = 0; a < 2; a++) {
+			double *za = z + a * RD_FULL_N;
+			qsort(za, (size_t)n, sizeof *za, cmp_double);
+			int j = js[a];
+			double k = za[iq] / 1.959964;
+			(void)j;
+			sc[a] = k > 1 ? k : 1;
+		}
+		/* the replicates hold the start-choice spread: the profile
+		 * interval (skewness) stays where wider */
+		memcpy(C->cov, lin, FIT_MAXP * FIT_MAXP * sizeof *lin);
+		rd_profile(C, lin);
+		for (int a = 0; a < 2; a++) {
+			int j = js[a];
+			double u = sqrt(lin[j * np + j]), uc = sqrt(C->cov[j * np + j]);
+			sc[a] = sc[a] * u > uc ? sc[a] * u / uc : 1;
+		}
+		for (int a = 0; a < 2; a++)
+			for (int b = 0; b < 2; b++)
+				C->cov[js[a] * np + js[b]] *= sc[a] * sc[b];
+		*done = 1;
+	}
+	free(ys);
+	free(mod);
+	free(z);
+	return st;
+}
+
 whisker_status whisker_fit_ringdown(const double *t, const double *y,
                                     size_t n, const whisker_rd_opts *o_in,
                                     whisker_rd_fit *r, whisker_error *err)
@@ -2887,48 +3091,15 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		return st;
 	memset(&C, 0, sizeof C);
 	C.t = t; C.y = y; C.n = n; C.o = o_in; C.r = r;
-	st = rd_window(&C, err);
-	if (!st)
-		st = rd_clipping(&C, err);
-	if (!st)
-		st = rd_free_decay(&C, err);
-	int fitting = !st;
-	if (!st)
-		st = rd_fit_from(&C, C.s0, err);
-	if (!st && !isfinite(o_in->t_from))
-		st = rd_retry_later(&C, err);
-	if (!st && !isfinite(o_in->t_from))
-		st = rd_trim_start(&C, err);
-	if (!st && !isfinite(o_in->t_from))
-		st = rd_later_check(&C, err);
-	if (!st && !isfinite(o_in->t_from))
-		st = rd_misfit_check(&C, err);
-	/* too few samples left to fit once the clipped ones are out: the
-	 * record is valid, its ring-down not identifiable */
-	if (fitting && st == WHISKER_EDATA && err) {
-		char m[sizeof err->msg];
-		snprintf(m, sizeof m, "%s", err->msg);
-		whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL, "no identifiable ring-down: %s", m);
-	}
-	if (fitting && st == WHISKER_EDATA)
-		st = WHISKER_ENOSOLUTION;
-	if (!st)
-		st = rd_covariance(&C, err);
 	double lin[FIT_MAXP * FIT_MAXP];
-	memcpy(lin, C.cov, sizeof lin);
-	if (!st)
-		rd_start_spread(&C);
-	/* at a poor SNR a sigma known to no better than half its value is
-	 * a fit that locked onto what it could (a contact's edge, a slow
-	 * wobble), and its wd is no better */
-	if (!st && C.oscillating && !isfinite(o_in->t_from) && rd_poor_snr(&C) &&
-	    !(sqrt(C.cov[PS * C.P.np + PS]) <= RD_POOR_REL * C.p[PS]))
-		st = whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                  "no identifiable ring-down: at this noise the decay is not determined (sigma = %.4g +- %.2g 1/s)",
-		                  C.p[PS], sqrt(C.cov[PS * C.P.np + PS]));
+	st = rd_run(&C, lin, err);
+	int full = 0;
 	if (!st && C.oscillating)
+		st = rd_bootstrap_full(&C, lin, &full);
+	C.full = full;
+	if (!st && C.oscillating && !full)
 		rd_profile(&C, lin);
-	if (!st && C.oscillating)
+	if (!st && C.oscillating && !full)
 		st = rd_bootstrap_t(&C, lin);
 	if (st == WHISKER_ENOMEM)
 		whisker_fail(err, st, NULL, 0, NULL, "out of memory");
@@ -2937,7 +3108,6 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		rd_derived(&C);
 		rd_warnings(&C);
 	}
-	free(C.clip);
-	free(C.lpk);
+	rd_fit_free(&C);
 	return st;
 }

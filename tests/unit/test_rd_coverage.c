@@ -8,17 +8,19 @@
  * (before the profile-likelihood intervals, sigma covered 91.2 % of 525
  * fits, every miss below the truth: a skewed estimate over 3 periods,
  * which the linearised interval does not follow).  At 200 Hz, zeta 0.2,
- * 10 dB over 1000 realisations, fd in 93..97 %. */
+ * 10 dB over 1000 realisations, fd in 93..97 %.  At 10 samples a
+ * period, zeta 0.2 and 0.3, 40 dB (400 realisations each, pooled): the
+ * band, and the rms z of fd within 0.85..1.1. */
 #include "tap.h"
 #include "../stat/rd_coverage.h"
 
 int main(void)
 {
 	static const rdc_corner cv[] = {
-		{ 200, 0.05, 10 },
-		{ 2000, 0.05, 20 },
-		{ 2000, 0.2, 20 },    /* once started in the pre-trigger: |z| 17.6 */
-		{ 20000, 0.005, 20 },
+		{ 200, 0.05, 10, 0 },
+		{ 2000, 0.05, 20, 0 },
+		{ 2000, 0.2, 20, 0 }, /* once started in the pre-trigger: |z| 17.6 */
+		{ 20000, 0.005, 20, 0 },
 	};
 	size_t nmax = 1u << 20;
 	double *t = malloc(nmax * sizeof *t), *y = malloc(nmax * sizeof *y);
@@ -46,7 +48,7 @@ int main(void)
 		 * error / u spread wider than the normal's (1000 realisations:
 		 * fd covered 92.6 %, rms z 1.09, before the bootstrap-t
 		 * calibration of the intervals) */
-		rdc_corner c = { 200, 0.2, 10 };
+		rdc_corner c = { 200, 0.2, 10, 0 };
 		rdc_stats s = rdc_run(&c, 1000, t, y, nmax, 0);
 		double fw = (double)s.cw / s.fits, zw = sqrt(s.zw2 / s.fits);
 		ok(s.fits >= 750 && fw >= 0.93 && fw <= 0.97 && zw <= 1.07,
@@ -57,7 +59,7 @@ int main(void)
 		static const double fsv[] = { 200, 2000, 20000 };
 		int fits = 0, cs = 0, cw = 0, cz = 0;
 		for (int a = 0; a < 3; a++) {
-			rdc_corner c = { fsv[a], 0.5, 20 };
+			rdc_corner c = { fsv[a], 0.5, 20, 0 };
 			rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
 			fits += s.fits;
 			cs += s.cs;
@@ -69,6 +71,33 @@ int main(void)
 		ok(fits >= 450 && fs >= lo && fs <= hi && fw >= lo && fw <= hi && fz >= lo && fz <= hi,
 		   "zeta 0.5, 20 dB, 200 Hz..20 kHz: coverage sigma %.1f %%, fd %.1f %%, zeta %.1f %% in %.1f..%.1f %% (%d fits)",
 		   100 * fs, 100 * fw, 100 * fz, 100 * lo, 100 * hi, fits);
+	}
+	{
+		/* coarse sampling, 10 samples a period (rdc_corner spp): the
+		 * start, found to a sample, moves sigma and fd by more than a
+		 * fixed window's errors; the errors from replicates of the
+		 * whole fit must cover (400 realisations each at 2 kHz, zeta
+		 * 0.3 and 20 kHz, zeta 0.2, 40 dB pooled: before, fd covered
+		 * 87.5 % and 88.7 %, rms z 1.27 and 1.22) */
+		static const rdc_corner cc[] = { { 2000, 0.3, 40, 10 }, { 20000, 0.2, 40, 10 } };
+		int fits = 0, cs = 0, cw = 0, cz = 0;
+		double zw2 = 0;
+		for (int a = 0; a < 2; a++) {
+			rdc_stats s = rdc_run(&cc[a], 400, t, y, nmax, 0);
+			fits += s.fits;
+			cs += s.cs;
+			cw += s.cw;
+			cz += s.cz;
+			zw2 += s.zw2;
+		}
+		double sd = sqrt(0.95 * 0.05 / fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;
+		double fs = (double)cs / fits, fw = (double)cw / fits, fz = (double)cz / fits;
+		double zw = sqrt(zw2 / fits);
+		ok(fits >= 740 && fs >= lo && fs <= hi && fw >= lo && fw <= hi && fz >= lo && fz <= hi,
+		   "10 samples a period, zeta 0.2..0.3, 40 dB: coverage sigma %.1f %%, fd %.1f %%, zeta %.1f %% in %.1f..%.1f %% (%d fits)",
+		   100 * fs, 100 * fw, 100 * fz, 100 * lo, 100 * hi, fits);
+		ok(zw >= 0.85 && zw <= 1.1,
+		   "10 samples a period, zeta 0.2..0.3, 40 dB: rms z of fd %.3f in 0.85..1.1", zw);
 	}
 	free(t);
 	free(y);
