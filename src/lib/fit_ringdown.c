@@ -1743,7 +1743,7 @@ static whisker_status rd_misfit_check(rd_fit *C, whisker_error *err)
 		                    "no trustworthy ring-down: the signal is clipped at %s, within %d rms (%g) of most of the fitted free decay: the sensor's range censors the noise, and a fit of the samples left is biased",
 		                    lv, RD_CENSOR_RMS, sqrt(2 * C->F / (double)C->P.nobs));
 	}
-	if (rd_poor_snr(C) && !getenv("NORUN")) {
+	if (rd_poor_snr(C)) {
 		size_t ra, rl;
 		double z = rd_run_score(C, &ra, &rl);
 		if (z < 0)
@@ -1872,6 +1872,8 @@ static size_t rd_censor(rd_fit *C)
 #define RD_SCAN_PRED 1     /* extrapolation variance counted up to 1 rms^2 */
 #define RD_EXTEND_SE 3     /* an extension may move sigma, wd by 3 SE     */
 #define RD_SCAN_PASSES 5   /* scans and refits                            */
+#define RD_SCAN_ZETA 0.1   /* no extension to the window's start without   */
+                           /* a change point, zeta > 0.1, poor SNR         */
 
 /* The model's value and second derivative at tau. */
 static void rd_model_at(const rd_prob *P, const double *p, double tau,
@@ -2068,11 +2070,19 @@ static size_t rd_release_scan(const rd_fit *C, size_t *rel)
 	if (!found && k < C->s0) {
 		/* the scan reached the window's start: a kick from rest a few
 		 * samples into the record leaves too few samples for the alarm;
-		 * the change point between baseline and model decides */
+		 * the change point between baseline and model decides.  Where
+		 * it does not, at a poor SNR with zeta > 0.1, the kick is not
+		 * told from the noise before it, and a start in that baseline
+		 * bends the model (sigma low: covered in 55..87 % of seeded
+		 * records whose fit started at their first sample, against
+		 * 83..96 % for the others): stay at the first start, inside
+		 * the free decay */
 		double gain;
 		size_t c = rd_head_change(C, k, C->s0, &gain);
 		if (gain > RD_SCAN_H * RD_SCAN_H)
 			k = c;
+		else if (!P->expo && rd_poor_snr(C) && p[PS] > RD_SCAN_ZETA * hypot(p[PS], p[PW]))
+			k = C->s0;
 	}
 	*rel = k;
 	if (!found || k >= C->s0)
@@ -3048,9 +3058,7 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 		for (int a = 0; a < 2; a++) {
 			double *za = z + a * RD_FULL_N;
 			qsort(za, (size_t)n, sizeof *za, cmp_double);
-			int j = js[a];
 			double k = za[iq] / 1.959964;
-			(void)j;
 			sc[a] = k > 1 ? k : 1;
 		}
 		/* the replicates hold the start-choice spread: the profile
