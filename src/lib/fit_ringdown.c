@@ -888,11 +888,12 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 		size_t hw = 0;
 		if (big_raw < RD_LOBE_POOR * C->noise) {
 			rd_prob S;
-			whisker_status st2;
+			whisker_status st2 = WHISKER_OK;
 			memset(&S, 0, sizeof S);
 			S.t = t; S.y = y; S.i0 = w0; S.i1 = w1; S.q = 1; S.t0 = t[w0];
 			S.uniform = 1;
-			double wsp = spectrum_peak(&S, C->base, &st2);
+			/* a replicate (rd_bootstrap_full): the fit's wd */
+			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &st2);
 			double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
 			if (st2 == WHISKER_OK && wsp > 0)
 				hw = (size_t)(2 * M_PI / wsp / dt / (2 * RD_LOBE_SMOOTH));
@@ -1135,8 +1136,10 @@ static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
 	if (!(C->noise > 0))
 		C->noise = RD_NOISE_FLOOR * C->range;
 
-	/* omega_d from the spectrum */
-	C->w = spectrum_peak(P, C->base, &st);
+	/* omega_d from the spectrum (a replicate, rd_bootstrap_full: the
+	 * fit's) */
+	st = WHISKER_OK;
+	C->w = C->seed ? fabs(C->seed[PW]) : spectrum_peak(P, C->base, &st);
 	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
 	return rd_fit_model(C, err);
