@@ -129,7 +129,7 @@ check-valgrind: all $(B)/bin/whisker-gen
 	@WHISKER_VALGRIND=1 sh tests/run.sh $(B) $(VALGRIND_TESTS)
 
 # the full coverage study of the ring-down fit's 95 % intervals (2000
-# records a corner: about 6 minutes; the fast part runs in make check)
+# records a corner: about 7 minutes; the fast part runs in make check)
 $(B)/stat/rd_coverage: tests/stat/rd_coverage.c tests/stat/rd_coverage.h $(B)/libwhisker.a $(wildcard tests/gen/*.h)
 	@mkdir -p $(@D)
 	$(call say,CC,$<)$(CC) $(CPPFLAGS) $(CFLAGS) $(LDFLAGS) -o $@ $< $(B)/libwhisker.a $(LIBS)

@@ -20,8 +20,8 @@
  * late first fit's misfit of the first free samples for a contact; since
  * the errors there come from replicates of the whole fit, start choice
  * included, `-n 2000 -p 10` holds every 40 dB corner within 93.9..97.4 %,
- * 20 dB to zeta 0.2 within 92.9..96.1 %; 10 dB and zeta 0.3..0.5 at
- * 20 dB stay short).
+ * 20 dB to zeta 0.3 within 93.0..96.5 %; 10 dB above zeta 0.005 and
+ * zeta 0.5 at 20 dB stay short).
  * exits 1 when a corner's coverage lies outside 93..97 % (-n >= 200). */
 #include "rd_coverage.h"
 
