@@ -2509,6 +2509,43 @@ static void rd_start_spread(rd_fit *C)
 	C->cov[PW * np + PS] += sw / n;
 }
 
+/* A replicate's samples: the model values mod[0 .. m) plus noise of sd
+ * s, white or first-order autoregressive with lag-1 autocorrelation rho,
+ * into out[0 .. m). */
+static void rd_boot_noise(whisker_rng *g, const double *mod, size_t m, double s, double rho,
+                          double *out)
+{
+	double sa = s * sqrt(1 - rho * rho), e = s * whisker_rng_normal(g);
+	for (size_t i = 0; i < m; i++) {
+		out[i] = mod[i] + e;
+		e = rho * e + sa * whisker_rng_normal(g);
+	}
+}
+
+static int cmp_double(const void *a, const void *b);
+
+/* The bootstrap-t's verdict: z[0 .. n) the |sigma* - sigma| / u* of the
+ * replicates, z[stride ..) those of wd (sorted here); k = the 95th
+ * percentile / 1.96, and u(sigma) becomes k times its linearised value
+ * (lin) where that is larger than C->cov holds; wd alike; (sigma, wd)
+ * keep their correlation. */
+static void rd_boot_widen(rd_fit *C, const double *lin, double *z, int stride, int n)
+{
+	int np = C->P.np, js[2] = { PS, PW };
+	double sc[2];
+	size_t iq = (size_t)ceil(0.95 * n) - 1;
+	for (int a = 0; a < 2; a++) {
+		double *za = z + a * stride;
+		qsort(za, (size_t)n, sizeof *za, cmp_double);
+		int j = js[a];
+		double k = za[iq] / 1.959964, u = sqrt(lin[j * np + j]), uc = sqrt(C->cov[j * np + j]);
+		sc[a] = k * u > uc ? k * u / uc : 1;
+	}
+	for (int a = 0; a < 2; a++)
+		for (int b = 0; b < 2; b++)
+			C->cov[js[a] * np + js[b]] *= sc[a] * sc[b];
+}
+
 #define RD_BOOT_N 200       /* bootstrap-t: replicates, ...                */
 #define RD_BOOT_REL 0.03    /* ... where u_sigma > 3 % of sigma ...         */
 #define RD_BOOT_MAXN 20000  /* ... over windows of <= 20000 samples         */
@@ -2531,7 +2568,7 @@ static void rd_start_spread(rd_fit *C)
 static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 {
 	rd_prob *P = &C->P;
-	int np = P->np, js[2] = { PS, PW };
+	int np = P->np;
 	size_t dof = P->nobs - (size_t)np;
 	if (P->expo || P->nobs > RD_BOOT_MAXN || !(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]))
 		return WHISKER_OK;
@@ -2553,13 +2590,8 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 	/* the noise of the replicates: white, or first-order autoregressive with the residuals'
 	 * lag-1 autocorrelation where rd_covariance found it */
 	double rho = C->gcorr > 1 ? C->rho : 0, gc = C->gcorr > 1 ? C->gcorr : 1;
-	double sa = s * sqrt(1 - rho * rho);
 	for (int b = 0; b < RD_BOOT_N; b++) {
-		double e = s * whisker_rng_normal(&g);
-		for (size_t i = P->i0; i < P->i1; i++) {
-			ys[i] = mod[i - P->i0] + e;
-			e = rho * e + sa * whisker_rng_normal(&g);
-		}
+		rd_boot_noise(&g, mod, m, s, rho, ys + P->i0);
 		rd_prob Q = *P;
 		Q.y = ys;
 		double q[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], inv[FIT_MAXP * FIT_MAXP], F;
@@ -2583,20 +2615,8 @@ static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 		n++;
 	}
 	*C->r = rsave;
-	if (n >= RD_BOOT_OK * RD_BOOT_N) {
-		double sc[2];
-		size_t iq = (size_t)ceil(0.95 * n) - 1;
-		for (int a = 0; a < 2; a++) {
-			double *za = z + a * RD_BOOT_N;
-			qsort(za, (size_t)n, sizeof *za, cmp_double);
-			int j = js[a];
-			double k = za[iq] / 1.959964, u = sqrt(lin[j * np + j]), uc = sqrt(C->cov[j * np + j]);
-			sc[a] = k * u > uc ? k * u / uc : 1;
-		}
-		for (int a = 0; a < 2; a++)
-			for (int b = 0; b < 2; b++)
-				C->cov[js[a] * np + js[b]] *= sc[a] * sc[b];
-	}
+	if (n >= RD_BOOT_OK * RD_BOOT_N)
+		rd_boot_widen(C, lin, z, RD_BOOT_N, n);
 	free(ys);
 	free(mod);
 	free(z);
@@ -2981,7 +3001,7 @@ static void rd_profile(rd_fit *C, const double *lin);
 static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 {
 	rd_prob *P = &C->P;
-	int np = P->np, js[2] = { PS, PW };
+	int np = P->np;
 	*done = 0;
 	if (P->expo || isfinite(C->o->t_from) || P->i1 - P->i0 > RD_FULL_MAXN ||
 	    !(C->p[PS] > RD_FULL_ZETA * hypot(C->p[PS], C->p[PW])) ||
@@ -2990,8 +3010,9 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 	for (size_t i = P->i0; C->clip && i < P->i1; i++)
 		if (C->clip[i])
 			return WHISKER_OK;
+	/* the model over the window, with room for its extension back */
 	size_t m = P->i1 - P->i0, dof = P->nobs - (size_t)np;
-	double *ys = malloc(C->n * sizeof *ys), *mod = malloc(m * sizeof *mod);
+	double *ys = malloc(C->n * sizeof *ys), *mod = malloc((RD_MBLOCK + m) * sizeof *mod);
 	double *z = malloc(2 * RD_FULL_N * sizeof *z);
 	if (!ys || !mod || !z) {
 		free(ys);
@@ -3000,36 +3021,31 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 		return WHISKER_ENOMEM;
 	}
 	memcpy(ys, C->y, C->n * sizeof *ys);
-	rd_model_window(C, mod);
+	double *base = mod + RD_MBLOCK;
+	rd_model_window(C, base);
 	/* the replicates' free decay starts at the detected release, the
 	 * model extended back to it (unless it grows beyond the window's
 	 * extremes there) */
 	size_t r0 = P->i0;
-	double mb0[RD_MBLOCK];
 	if (C->irel < P->i0 && C->irel >= C->w0 && P->i0 - C->irel <= RD_MBLOCK) {
-		double mb[RD_MBLOCK], c = C->p[PC], lim = 1.5 * fmax(C->ymax - c, c - C->ymin);
+		double c = C->p[PC], lim = 1.5 * fmax(C->ymax - c, c - C->ymin);
 		size_t k = P->i0 - C->irel;
-		rd_model_run(P, C->p, C->t, C->irel, k, mb);
+		rd_model_run(P, C->p, C->t, C->irel, k, base - k);
 		int okb = 1;
 		for (size_t j = 0; j < k; j++)
-			okb &= fabs(mb[j] - c) <= lim;
+			okb &= fabs((base - k)[j] - c) <= lim;
 		if (okb) {
-			memcpy(mb0, mb, k * sizeof *mb);
+			base -= k;
 			r0 = C->irel;
 		}
 	}
-	double s = sqrt(2 * C->F / (double)dof);
-	double rho = C->gcorr > 1 ? C->rho : 0, sa = s * sqrt(1 - rho * rho);
+	double s = sqrt(2 * C->F / (double)dof), rho = C->gcorr > 1 ? C->rho : 0;
 	whisker_rng g;
 	whisker_rng_seed(&g, RD_BOOT_SEED);
 	int n = 0;
 	whisker_status st = WHISKER_OK;
 	for (int b = 0; b < RD_FULL_N; b++) {
-		double e = s * whisker_rng_normal(&g);
-		for (size_t i = r0; i < P->i1; i++) {
-			ys[i] = (i < P->i0 ? mb0[i - r0] : mod[i - P->i0]) + e;
-			e = rho * e + sa * whisker_rng_normal(&g);
-		}
+		rd_boot_noise(&g, base, P->i1 - r0, s, rho, ys + r0);
 		rd_fit D;
 		whisker_rd_fit rr;
 		whisker_error e2;
@@ -3056,26 +3072,11 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 		rd_fit_free(&D);
 	}
 	if (!st && n >= RD_FULL_N / 4) {
-		double sc[2];
-		size_t iq = (size_t)ceil(0.95 * n) - 1;
-		for (int a = 0; a < 2; a++) {
-			double *za = z + a * RD_FULL_N;
-			qsort(za, (size_t)n, sizeof *za, cmp_double);
-			double k = za[iq] / 1.959964;
-			sc[a] = k > 1 ? k : 1;
-		}
-		/* the replicates hold the start-choice spread: the profile
-		 * interval (skewness) stays where wider */
+		/* the replicates hold the start-choice spread (no start spread):
+		 * the profile interval (skewness) stays where wider */
 		memcpy(C->cov, lin, FIT_MAXP * FIT_MAXP * sizeof *lin);
 		rd_profile(C, lin);
-		for (int a = 0; a < 2; a++) {
-			int j = js[a];
-			double u = sqrt(lin[j * np + j]), uc = sqrt(C->cov[j * np + j]);
-			sc[a] = sc[a] * u > uc ? sc[a] * u / uc : 1;
-		}
-		for (int a = 0; a < 2; a++)
-			for (int b = 0; b < 2; b++)
-				C->cov[js[a] * np + js[b]] *= sc[a] * sc[b];
+		rd_boot_widen(C, lin, z, RD_FULL_N, n);
 		*done = 1;
 	}
 	free(ys);
