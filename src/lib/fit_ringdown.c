@@ -2328,6 +2328,8 @@ static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 #define RD_PROF_CAP 8       /* a limit searched up to 8 linearised widths    */
 #define RD_PROF_IT 12       /* secant steps of one limit                     */
 #define RD_PROF_ASYM 1.25   /* used where one side exceeds the other by 25 % */
+#define RD_PROF_SDT 0.03    /* not with the bootstrap-t at a poor SNR over  */
+                            /* more than 1/0.03 samples a decay time 1/sigma */
 
 /* F at the optimum of the other parameters with p[j] held at v (a
  * profile point): damped Gauss-Newton from q (updated).  HUGE_VAL when
@@ -2565,12 +2567,19 @@ static void rd_boot_widen(rd_fit *C, const double *lin, double *z, int stride, i
  * start-choice spread and the profile interval stay when larger); wd
  * alike; (sigma, wd) keep their correlation.  Deterministic: a fixed
  * seed.  Returns WHISKER_ENOMEM or WHISKER_OK. */
+static int rd_boot_applies(const rd_fit *C, const double *lin)
+{
+	const rd_prob *P = &C->P;
+	return !P->expo && P->nobs <= RD_BOOT_MAXN &&
+	       sqrt(lin[PS * P->np + PS]) > RD_BOOT_REL * C->p[PS];
+}
+
 static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 {
 	rd_prob *P = &C->P;
 	int np = P->np;
 	size_t dof = P->nobs - (size_t)np;
-	if (P->expo || P->nobs > RD_BOOT_MAXN || !(sqrt(lin[PS * np + PS]) > RD_BOOT_REL * C->p[PS]))
+	if (!rd_boot_applies(C, lin))
 		return WHISKER_OK;
 	size_t m = P->i1 - P->i0;
 	double *ys = malloc(P->i1 * sizeof *ys), *mod = malloc(m * sizeof *mod);
@@ -2914,6 +2923,73 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
 	return st;
 }
 
+#define RD_KICK_ZETA 0.1   /* the kick's change point where zeta > 0.1, ... */
+#define RD_KICK_SPAN 0.5   /* ... over later starts within half a period,  */
+#define RD_KICK_STEPS 24   /* ... in at most 24 steps; a later start is     */
+#define RD_KICK_BONUS 1    /* ... favoured by 1 noise variance              */
+
+/* At a poor SNR the first samples after a kick from rest hardly leave the
+ * baseline, and the noise decides whether the window starts a few samples
+ * before the kick or after it.  Before it, the model bends to the
+ * baseline it holds (sigma drawn low: in seeded records at 10 dB with
+ * zeta > 0.1, 3..27 % of the fits, their sigma covered in 48..88 %).  A
+ * change point between baseline and decay decides: for each later start
+ * s within half a period the model is refitted on [s, i1), the samples
+ * [i0, s) counted against its offset and drift, and the start with the
+ * least total residual sum of squares wins, a later one favoured by
+ * RD_KICK_BONUS noise variances (a sample of baseline in the window bends
+ * the decay, a sample of decay left out costs only precision).  The
+ * release moves with the start.  Not below 20 samples a period, where
+ * the whole fit's replicates carry the start choice (rd_bootstrap_full). */
+static void rd_kick_change(rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	if (P->expo || isfinite(C->o->t_from) || !rd_poor_snr(C) ||
+	    !(p[PS] > RD_KICK_ZETA * hypot(p[PS], p[PW])) ||
+	    2 * M_PI / P->dt < RD_FS_FD * fabs(p[PW]))
+		return;
+	for (size_t i = P->i0; C->clip && i < P->i1; i++)
+		if (C->clip[i])
+			return;
+	size_t K = (size_t)(RD_KICK_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
+	size_t step = K / RD_KICK_STEPS ? K / RD_KICK_STEPS : 1;
+	double best = 2 * C->F, bonus = RD_KICK_BONUS * C->noise_w * C->noise_w;
+	rd_fit B;
+	int have = 0;
+	whisker_rd_fit rsave = *C->r;
+	for (size_t s = P->i0 + step; s <= P->i0 + K && s + 3 * RD_MIN_SAMPLES <= P->i1; s += step) {
+		rd_fit D = *C;
+		whisker_error e2;
+		whisker_error_clear(&e2);
+		rd_set_start(&D, s);
+		rd_shift_origin(&D.P, D.p, D.P.t0 - P->t0);
+		if (rd_warm_refit(&D.P, D.p, D.H, &D.F)) {
+			memcpy(D.p, p, sizeof D.p);
+			if (rd_linear(&D.P, D.p) == HUGE_VAL ||
+			    fit_stage(&D.P, D.p, C->o, D.H, &D.F, C->r, &e2))
+				continue;
+		}
+		double tot = 2 * D.F - bonus;
+		for (size_t i = P->i0; i < s; i++) {
+			double e = y[i] - (D.p[PC] + (P->drift ? D.p[PD] * (t[i] - D.P.t0) : 0));
+			tot += e * e;
+		}
+		if (tot < best) {
+			best = tot;
+			B = D;
+			have = 1;
+		}
+	}
+	*C->r = rsave;
+	if (!have)
+		return;
+	*C = B;
+	rd_set_start(C, B.P.i0);
+	if (C->irel < C->P.i0)
+		C->irel = C->P.i0;
+}
+
 /* The fit up to its linearised covariance (in C->cov; also what a
  * replicate of the whole procedure runs, rd_bootstrap_full): window,
  * clipping, the first start, the fit extended back to the release, the
@@ -2935,6 +3011,8 @@ static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
 		st = rd_retry_later(C, err);
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_trim_start(C, err);
+	if (!st)
+		rd_kick_change(C);
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_later_check(C, err);
 	if (!st && !isfinite(o_in->t_from))
@@ -3109,7 +3187,11 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	if (!st && C.oscillating)
 		st = rd_bootstrap_full(&C, lin, &full);
 	C.full = full;
-	if (!st && C.oscillating && !full)
+	/* at a poor SNR over more than 1/RD_PROF_SDT samples a decay time
+	 * the window's bootstrap-t calibrates the symmetric interval alone:
+	 * the larger side of the profile interval on top over-covers */
+	int prof = !(rd_poor_snr(&C) && C.p[PS] * C.P.dt < RD_PROF_SDT && rd_boot_applies(&C, lin));
+	if (!st && C.oscillating && !full && prof)
 		rd_profile(&C, lin);
 	if (!st && C.oscillating && !full)
 		st = rd_bootstrap_t(&C, lin);

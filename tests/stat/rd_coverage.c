@@ -5,7 +5,9 @@
  * row per corner: coverage of the 95 % intervals of sigma, fd and zeta
  * among the oscillating fits, the binomial sd of a coverage of 95 % over
  * that many fits, refused and exponential fits in % of all, the rms of
- * z = error/u and the worst |z|.  A corner is marked "out" when a
+ * z = error/u and the worst |z|, and the fits whose window starts before
+ * the kick (early%, of the fits; those hold baseline the model bends to,
+ * sigma drawn low) with their own coverage.  A corner is marked "out" when a
  * coverage lies outside 93..97 %, and "beyond" when also more than 3
  * binomial sd from 95 %.  Over 200 realisations the sd is 1.5 %: an
  * estimator whose intervals cover exactly 95 % leaves a given coverage
@@ -75,9 +77,9 @@ int main(int argc, char **argv)
 		free(y);
 		return 0;
 	}
-	printf("%8s %6s %4s %5s | %6s %6s %6s %5s | %6s %6s %5s | %5s %5s %5s | %5s %5s %5s\n",
+	printf("%8s %6s %4s %5s | %6s %6s %6s %5s | %6s %6s %5s | %5s %5s %5s | %5s %5s %5s | %6s %17s\n",
 	       "fs[Hz]", "zeta", "SNR", "n", "sigma%", "fd%", "zeta%", "sd%", "refus%", "expo%", "other",
-	       "zrms_s", "zrms_f", "zrms_z", "zmax_s", "zmax_f", "zmax_z");
+	       "zrms_s", "zrms_f", "zrms_z", "zmax_s", "zmax_f", "zmax_z", "early%", "its sigma/fd/zeta%");
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 6; b++)
 			for (int s = 0; s < 3; s++) {
@@ -91,11 +93,12 @@ int main(int argc, char **argv)
 				int out = !(cs >= 93 && cs <= 97 && cw >= 93 && cw <= 97 && cz >= 93 && cz <= 97);
 				int beyond = out && !(fabs(cs - 95) <= 3 * sd && fabs(cw - 95) <= 3 * sd &&
 				                      fabs(cz - 95) <= 3 * sd);
-				printf("%8g %6g %4g %5d | %6.1f %6.1f %6.1f %5.2f | %6.1f %6.1f %5d | %5.2f %5.2f %5.2f | %5.1f %5.1f %5.1f%s%s\n",
+				printf("%8g %6g %4g %5d | %6.1f %6.1f %6.1f %5.2f | %6.1f %6.1f %5d | %5.2f %5.2f %5.2f | %5.1f %5.1f %5.1f | %6.1f %5.1f %5.1f %5.1f%s%s\n",
 				       c.fs, c.zeta, c.snr, st.n, cs, cw, cz, sd, rdc_pct(st.refused, st.n),
 				       rdc_pct(st.expo, st.n), st.other,
 				       sqrt(st.zs2 / st.fits), sqrt(st.zw2 / st.fits), sqrt(st.zz2 / st.fits),
-				       st.zs_max, st.zw_max, st.zz_max,
+				       st.zs_max, st.zw_max, st.zz_max, rdc_pct(st.early, st.fits),
+				       rdc_pct(st.ecs, st.early), rdc_pct(st.ecw, st.early), rdc_pct(st.ecz, st.early),
 				       st.worst >= 0 && fmax(st.zs_max, fmax(st.zw_max, st.zz_max)) > 4 ? " !" : "",
 				       beyond ? " beyond" : out ? " out" : "");
 				fflush(stdout);

@@ -32,6 +32,9 @@ typedef struct {
 typedef struct {
 	int n, fits, expo, refused, other;
 	int cs, cw, cz;               /* covered: sigma, fd, zeta           */
+	int early, ecs, ecw, ecz;     /* fits whose window starts before the
+	                               * kick (it holds baseline the model
+	                               * bends to), and their covered ones  */
 	double zs2, zw2, zz2;         /* sums of z^2 (z = error / u)        */
 	double zs_max, zw_max, zz_max;
 	int worst;                    /* realisation of the worst |z|       */
@@ -133,6 +136,12 @@ __attribute__((unused)) static rdc_stats rdc_run(const rdc_corner *c, int n, dou
 		s.cs += fabs(zs) <= 1.959964;
 		s.cw += fabs(zw) <= 1.959964;
 		s.cz += fabs(zz) <= 1.959964;
+		if (r.i0 < (size_t)(p.t_pre * p.fs)) {
+			s.early++;
+			s.ecs += fabs(zs) <= 1.959964;
+			s.ecw += fabs(zw) <= 1.959964;
+			s.ecz += fabs(zz) <= 1.959964;
+		}
 		s.zs2 += zs * zs; s.zw2 += zw * zw; s.zz2 += zz * zz;
 		double zm = fmax(fabs(zs), fmax(fabs(zw), fabs(zz)));
 		if (zm > fmax(s.zs_max, fmax(s.zw_max, s.zz_max)))

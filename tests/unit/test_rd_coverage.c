@@ -10,7 +10,12 @@
  * which the linearised interval does not follow).  At 200 Hz, zeta 0.2,
  * 10 dB over 1000 realisations, fd in 93..97 %.  At 10 samples a
  * period, zeta 0.2 and 0.3, 40 dB (400 realisations each, pooled): the
- * band, and the rms z of fd within 0.85..1.1. */
+ * band, and the rms z of fd within 0.85..1.1.  At 10 dB with heavy
+ * damping: 200 Hz, zeta 0.3 over 2000 realisations, fd covered in 93 %
+ * or more (92.8 % before the change point between baseline and decay);
+ * 2 kHz, zeta 0.2 and 0.3 over 2000 each pooled, zeta in 93..97 %
+ * (97.3 % before the window's bootstrap-t alone calibrated the errors
+ * there: the profile interval's larger side on top over-covered). */
 #include "tap.h"
 #include "../stat/rd_coverage.h"
 
@@ -54,6 +59,26 @@ int main(void)
 		ok(s.fits >= 750 && fw >= 0.93 && fw <= 0.97 && zw <= 1.07,
 		   "fs 200 Hz, zeta 0.2, 10 dB (1000 realisations): fd covered %.1f %% in 93..97 %%, rms z %.3f <= 1.07 (%d fits)",
 		   100 * fw, zw, s.fits);
+	}
+	{
+		rdc_corner c = { 200, 0.3, 10, 0 };
+		rdc_stats s = rdc_run(&c, 2000, t, y, nmax, 0);
+		double fw = (double)s.cw / s.fits;
+		ok(s.fits >= 800 && fw >= 0.93 && fw <= 0.97,
+		   "fs 200 Hz, zeta 0.3, 10 dB (2000 realisations): fd covered %.1f %% in 93..97 %% (%d fits)",
+		   100 * fw, s.fits);
+	}
+	{
+		static const rdc_corner cz2[] = { { 2000, 0.2, 10, 0 }, { 2000, 0.3, 10, 0 } };
+		int fits = 0, cz = 0;
+		for (int a = 0; a < 2; a++) {
+			rdc_stats s = rdc_run(&cz2[a], 2000, t, y, nmax, 0);
+			fits += s.fits;
+			cz += s.cz;
+		}
+		double fz = (double)cz / fits;
+		ok(fits >= 2400 && fz >= 0.93 && fz <= 0.97,
+		   "fs 2 kHz, zeta 0.2..0.3, 10 dB: zeta covered %.1f %% in 93..97 %% (%d fits)", 100 * fz, fits);
 	}
 	{
 		static const double fsv[] = { 200, 2000, 20000 };

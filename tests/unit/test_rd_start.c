@@ -8,7 +8,11 @@
  * of the fits start at the record's first sample with the kick 2 or more
  * samples later (before: 7.5 %, those fits covering sigma in 71 %).  At
  * 2 kHz, zeta 0.5, 10 dB over 2000 realisations sigma is covered in
- * 93..97 % (before: 90.2 %). */
+ * 93..97 % (before: 90.2 %).  A few samples before the kick, anywhere in
+ * the record: at 200 Hz, zeta 0.2 and 0.3, 10 dB (1000 realisations
+ * each) at most 4.5 % of the fits start before the kick (before the
+ * change point between baseline and decay: 6.3 %, those fits covering
+ * sigma in 77 %). */
 #include "tap.h"
 #include "../stat/rd_coverage.h"
 
@@ -38,6 +42,17 @@ int main(void)
 	ok(fits >= 600 && early <= fits / 100,
 	   "10 dB, zeta 0.3..0.5: %d of %d fits start at the record's first sample, 2 or more samples before the kick (<= 1 %%)",
 	   early, fits);
+	{
+		static const rdc_corner ce[] = { { 200, 0.2, 10, 0 }, { 200, 0.3, 10, 0 } };
+		int nf = 0, ne = 0;
+		for (int a = 0; a < 2; a++) {
+			rdc_stats s = rdc_run(&ce[a], 1000, t, y, nmax, 0);
+			nf += s.fits;
+			ne += s.early;
+		}
+		ok(nf >= 1000 && ne <= 0.045 * nf,
+		   "200 Hz, zeta 0.2..0.3, 10 dB: %d of %d fits start before the kick (<= 4.5 %%)", ne, nf);
+	}
 	rdc_corner c = { 2000, 0.5, 10, 0 };
 	rdc_stats s = rdc_run(&c, 2000, t, y, nmax, 0);
 	double fs = (double)s.cs / s.fits;
