@@ -2923,10 +2923,28 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
 	return st;
 }
 
+/* A refit of C's model on [s, i1) into *D (a copy of C): from C's
+ * parameters, else from scratch.  0 when it succeeded. */
+static int rd_refit_at(const rd_fit *C, size_t s, size_t i1, rd_fit *D)
+{
+	whisker_error e2;
+	whisker_error_clear(&e2);
+	*D = *C;
+	D->P.i1 = i1;
+	rd_set_start(D, s);
+	rd_shift_origin(&D->P, D->p, D->P.t0 - C->P.t0);
+	if (!rd_warm_refit(&D->P, D->p, D->H, &D->F))
+		return 0;
+	memcpy(D->p, C->p, sizeof D->p);
+	return rd_linear(&D->P, D->p) == HUGE_VAL ||
+	       fit_stage(&D->P, D->p, C->o, D->H, &D->F, C->r, &e2) != WHISKER_OK;
+}
+
 #define RD_KICK_ZETA 0.1   /* the kick's change point where zeta > 0.1, ... */
 #define RD_KICK_SPAN 0.5   /* ... over later starts within half a period,  */
 #define RD_KICK_STEPS 24   /* ... in at most 24 steps; a later start is     */
 #define RD_KICK_BONUS 1    /* ... favoured by 1 noise variance              */
+#define RD_KICK_TAIL 12    /* compared over the decay and 12 decay times     */
 
 /* At a poor SNR the first samples after a kick from rest hardly leave the
  * baseline, and the noise decides whether the window starts a few samples
@@ -2934,9 +2952,10 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
  * baseline it holds (sigma drawn low: in seeded records at 10 dB with
  * zeta > 0.1, 3..27 % of the fits, their sigma covered in 48..88 %).  A
  * change point between baseline and decay decides: for each later start
- * s within half a period the model is refitted on [s, i1), the samples
- * [i0, s) counted against its offset and drift, and the start with the
- * least total residual sum of squares wins, a later one favoured by
+ * s within half a period the model is refitted on [s, i1) (i1 at most
+ * RD_KICK_TAIL decay times on), the samples [i0, s) counted against its
+ * offset and drift, and the start with the least total residual sum of
+ * squares over [i0, i1) wins, a later one favoured by
  * RD_KICK_BONUS noise variances (a sample of baseline in the window bends
  * the decay, a sample of decay left out costs only precision).  The
  * release moves with the start.  Not below 20 samples a period, where
@@ -2954,40 +2973,34 @@ static void rd_kick_change(rd_fit *C)
 			return;
 	size_t K = (size_t)(RD_KICK_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
 	size_t step = K / RD_KICK_STEPS ? K / RD_KICK_STEPS : 1;
-	double best = 2 * C->F, bonus = RD_KICK_BONUS * C->noise_w * C->noise_w;
-	rd_fit B;
-	int have = 0;
+	/* the starts compete over the decay and RD_KICK_TAIL decay times
+	 * after it (beyond, a long record holds only baseline) */
+	double tail = RD_KICK_TAIL / (p[PS] * P->dt) + (double)K;
+	size_t cut = tail < (double)(P->i1 - P->i0) ? P->i0 + (size_t)tail : P->i1;
+	double best = HUGE_VAL, bonus = RD_KICK_BONUS * C->noise_w * C->noise_w;
+	size_t sb = P->i0;
 	whisker_rd_fit rsave = *C->r;
-	for (size_t s = P->i0 + step; s <= P->i0 + K && s + 3 * RD_MIN_SAMPLES <= P->i1; s += step) {
-		rd_fit D = *C;
-		whisker_error e2;
-		whisker_error_clear(&e2);
-		rd_set_start(&D, s);
-		rd_shift_origin(&D.P, D.p, D.P.t0 - P->t0);
-		if (rd_warm_refit(&D.P, D.p, D.H, &D.F)) {
-			memcpy(D.p, p, sizeof D.p);
-			if (rd_linear(&D.P, D.p) == HUGE_VAL ||
-			    fit_stage(&D.P, D.p, C->o, D.H, &D.F, C->r, &e2))
-				continue;
-		}
-		double tot = 2 * D.F - bonus;
+	for (size_t s = P->i0; s <= P->i0 + K && s + 3 * RD_MIN_SAMPLES <= cut; s += step) {
+		rd_fit D;
+		if (rd_refit_at(C, s, cut, &D))
+			continue;
+		double tot = 2 * D.F - (s > P->i0 ? bonus : 0);
 		for (size_t i = P->i0; i < s; i++) {
 			double e = y[i] - (D.p[PC] + (P->drift ? D.p[PD] * (t[i] - D.P.t0) : 0));
 			tot += e * e;
 		}
 		if (tot < best) {
 			best = tot;
-			B = D;
-			have = 1;
+			sb = s;
 		}
 	}
+	rd_fit B;
+	if (sb > P->i0 && !rd_refit_at(C, sb, P->i1, &B)) {
+		*C = B;
+		if (C->irel < C->P.i0)
+			C->irel = C->P.i0;
+	}
 	*C->r = rsave;
-	if (!have)
-		return;
-	*C = B;
-	rd_set_start(C, B.P.i0);
-	if (C->irel < C->P.i0)
-		C->irel = C->P.i0;
 }
 
 /* The fit up to its linearised covariance (in C->cov; also what a
