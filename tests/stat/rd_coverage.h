@@ -157,6 +157,26 @@ __attribute__((unused)) static rdc_stats rdc_run(const rdc_corner *c, int n, dou
 	return s;
 }
 
+/* nc corners of n realisations each, pooled: counts and sums of z^2
+ * added up, the worst |z| the largest. */
+__attribute__((unused)) static rdc_stats rdc_pool(const rdc_corner *c, int nc, int n, double *t,
+                                                  double *y, size_t nmax)
+{
+	rdc_stats a = { 0 };
+	a.worst = -1;
+	for (int k = 0; k < nc; k++) {
+		rdc_stats s = rdc_run(&c[k], n, t, y, nmax, 0);
+		a.n += s.n; a.fits += s.fits; a.expo += s.expo; a.refused += s.refused; a.other += s.other;
+		a.cs += s.cs; a.cw += s.cw; a.cz += s.cz;
+		a.early += s.early; a.ecs += s.ecs; a.ecw += s.ecw; a.ecz += s.ecz;
+		a.zs2 += s.zs2; a.zw2 += s.zw2; a.zz2 += s.zz2;
+		a.zs_max = fmax(a.zs_max, s.zs_max);
+		a.zw_max = fmax(a.zw_max, s.zw_max);
+		a.zz_max = fmax(a.zz_max, s.zz_max);
+	}
+	return a;
+}
+
 __attribute__((unused)) static double rdc_pct(int a, int b)
 {
 	return b ? 100.0 * a / b : NAN;

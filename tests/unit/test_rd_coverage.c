@@ -70,29 +70,17 @@ int main(void)
 	}
 	{
 		static const rdc_corner cz2[] = { { 2000, 0.2, 10, 0 }, { 2000, 0.3, 10, 0 } };
-		int fits = 0, cz = 0;
-		for (int a = 0; a < 2; a++) {
-			rdc_stats s = rdc_run(&cz2[a], 2000, t, y, nmax, 0);
-			fits += s.fits;
-			cz += s.cz;
-		}
-		double fz = (double)cz / fits;
-		ok(fits >= 2400 && fz >= 0.93 && fz <= 0.97,
-		   "fs 2 kHz, zeta 0.2..0.3, 10 dB: zeta covered %.1f %% in 93..97 %% (%d fits)", 100 * fz, fits);
+		rdc_stats s = rdc_pool(cz2, 2, 2000, t, y, nmax);
+		double fz = (double)s.cz / s.fits;
+		ok(s.fits >= 2400 && fz >= 0.93 && fz <= 0.97,
+		   "fs 2 kHz, zeta 0.2..0.3, 10 dB: zeta covered %.1f %% in 93..97 %% (%d fits)", 100 * fz, s.fits);
 	}
 	{
-		static const double fsv[] = { 200, 2000, 20000 };
-		int fits = 0, cs = 0, cw = 0, cz = 0;
-		for (int a = 0; a < 3; a++) {
-			rdc_corner c = { fsv[a], 0.5, 20, 0 };
-			rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
-			fits += s.fits;
-			cs += s.cs;
-			cw += s.cw;
-			cz += s.cz;
-		}
+		static const rdc_corner ch[] = { { 200, 0.5, 20, 0 }, { 2000, 0.5, 20, 0 }, { 20000, 0.5, 20, 0 } };
+		rdc_stats s = rdc_pool(ch, 3, 200, t, y, nmax);
+		int fits = s.fits;
 		double sd = sqrt(0.95 * 0.05 / fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;
-		double fs = (double)cs / fits, fw = (double)cw / fits, fz = (double)cz / fits;
+		double fs = (double)s.cs / fits, fw = (double)s.cw / fits, fz = (double)s.cz / fits;
 		ok(fits >= 450 && fs >= lo && fs <= hi && fw >= lo && fw <= hi && fz >= lo && fz <= hi,
 		   "zeta 0.5, 20 dB, 200 Hz..20 kHz: coverage sigma %.1f %%, fd %.1f %%, zeta %.1f %% in %.1f..%.1f %% (%d fits)",
 		   100 * fs, 100 * fw, 100 * fz, 100 * lo, 100 * hi, fits);
@@ -105,19 +93,11 @@ int main(void)
 		 * 0.3 and 20 kHz, zeta 0.2, 40 dB pooled: before, fd covered
 		 * 87.5 % and 88.7 %, rms z 1.27 and 1.22) */
 		static const rdc_corner cc[] = { { 2000, 0.3, 40, 10 }, { 20000, 0.2, 40, 10 } };
-		int fits = 0, cs = 0, cw = 0, cz = 0;
-		double zw2 = 0;
-		for (int a = 0; a < 2; a++) {
-			rdc_stats s = rdc_run(&cc[a], 400, t, y, nmax, 0);
-			fits += s.fits;
-			cs += s.cs;
-			cw += s.cw;
-			cz += s.cz;
-			zw2 += s.zw2;
-		}
+		rdc_stats s = rdc_pool(cc, 2, 400, t, y, nmax);
+		int fits = s.fits;
 		double sd = sqrt(0.95 * 0.05 / fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;
-		double fs = (double)cs / fits, fw = (double)cw / fits, fz = (double)cz / fits;
-		double zw = sqrt(zw2 / fits);
+		double fs = (double)s.cs / fits, fw = (double)s.cw / fits, fz = (double)s.cz / fits;
+		double zw = sqrt(s.zw2 / fits);
 		ok(fits >= 740 && fs >= lo && fs <= hi && fw >= lo && fw <= hi && fz >= lo && fz <= hi,
 		   "10 samples a period, zeta 0.2..0.3, 40 dB: coverage sigma %.1f %%, fd %.1f %%, zeta %.1f %% in %.1f..%.1f %% (%d fits)",
 		   100 * fs, 100 * fw, 100 * fz, 100 * lo, 100 * hi, fits);

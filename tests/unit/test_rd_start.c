@@ -44,14 +44,9 @@ int main(void)
 	   early, fits);
 	{
 		static const rdc_corner ce[] = { { 200, 0.2, 10, 0 }, { 200, 0.3, 10, 0 } };
-		int nf = 0, ne = 0;
-		for (int a = 0; a < 2; a++) {
-			rdc_stats s = rdc_run(&ce[a], 1000, t, y, nmax, 0);
-			nf += s.fits;
-			ne += s.early;
-		}
-		ok(nf >= 1000 && ne <= 0.045 * nf,
-		   "200 Hz, zeta 0.2..0.3, 10 dB: %d of %d fits start before the kick (<= 4.5 %%)", ne, nf);
+		rdc_stats s = rdc_pool(ce, 2, 1000, t, y, nmax);
+		ok(s.fits >= 1000 && s.early <= 0.045 * s.fits,
+		   "200 Hz, zeta 0.2..0.3, 10 dB: %d of %d fits start before the kick (<= 4.5 %%)", s.early, s.fits);
 	}
 	rdc_corner c = { 2000, 0.5, 10, 0 };
 	rdc_stats s = rdc_run(&c, 2000, t, y, nmax, 0);
