@@ -11,7 +11,7 @@
  * 93..97 % (before: 90.2 %).  A few samples before the kick, anywhere in
  * the record: at 200 Hz, zeta 0.2 and 0.3, 10 dB (1000 realisations
  * each) at most 4.5 % of the fits start before the kick (before the
- * change point between baseline and decay: 6.3 %, those fits covering
+ * change point between baseline and decay: 5.4 %, those fits covering
  * sigma in 77 %). */
 #include "tap.h"
 #include "../stat/rd_coverage.h"
