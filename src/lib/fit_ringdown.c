@@ -1397,6 +1397,32 @@ static int rd_warm_refit(rd_prob *P, double *p, double *H, double *F)
 	return -1;
 }
 
+/* Does the window hold a clipped sample? */
+static int rd_window_clipped(const rd_fit *C)
+{
+	for (size_t i = C->P.i0; C->clip && i < C->P.i1; i++)
+		if (C->clip[i])
+			return 1;
+	return 0;
+}
+
+/* A refit of C's model on [s, i1) into *D (a copy of C): from C's
+ * parameters, else from scratch.  0 when it succeeded. */
+static int rd_refit_at(const rd_fit *C, size_t s, size_t i1, rd_fit *D)
+{
+	whisker_error e2;
+	whisker_error_clear(&e2);
+	*D = *C;
+	D->P.i1 = i1;
+	rd_set_start(D, s);
+	rd_shift_origin(&D->P, D->p, D->P.t0 - C->P.t0);
+	if (!rd_warm_refit(&D->P, D->p, D->H, &D->F))
+		return 0;
+	memcpy(D->p, C->p, sizeof D->p);
+	return rd_linear(&D->P, D->p) == HUGE_VAL ||
+	       fit_stage(&D->P, D->p, C->o, D->H, &D->F, C->r, &e2) != WHISKER_OK;
+}
+
 /* The free decay seen from a later start s (the same model refitted on
  * [s, i1)) must agree with the fit from the start: its (sigma, wd) differ
  * by noise only, with the covariance of the difference var(later) -
@@ -1434,19 +1460,10 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 		size_t s = lower_index(t, C->n, P->t0 + c);
 		if (s + 3 * RD_MIN_SAMPLES > P->i1)
 			break;
-		rd_fit D = *C;
+		rd_fit D;
 		whisker_error e2;
 		double V1[3];
-		whisker_error_clear(&e2);
-		rd_set_start(&D, s);
-		rd_shift_origin(&D.P, D.p, D.P.t0 - P->t0);
-		if (rd_warm_refit(&D.P, D.p, D.H, &D.F)) {
-			memcpy(D.p, p, sizeof D.p);
-			if (rd_linear(&D.P, D.p) == HUGE_VAL ||
-			    fit_stage(&D.P, D.p, C->o, D.H, &D.F, C->r, &e2))
-				continue;
-		}
-		if (rd_cov_sw(&D, V1))
+		if (rd_refit_at(C, s, P->i1, &D) || rd_cov_sw(&D, V1))
 			continue;
 		double ds = D.p[expo ? ES : PS] - p[expo ? ES : PS];
 		double dw = expo ? 0 : fabs(D.p[PW]) - fabs(p[PW]);
@@ -2554,6 +2571,14 @@ static void rd_boot_widen(rd_fit *C, const double *lin, double *z, int stride, i
 #define RD_BOOT_OK 0.9      /* used when >= 90 % of the replicates refit    */
 #define RD_BOOT_SEED 0x5eedb0075eedULL /* fixed: the same log, the same u  */
 
+/* Does the window's bootstrap-t apply (rd_bootstrap_t)? */
+static int rd_boot_applies(const rd_fit *C, const double *lin)
+{
+	const rd_prob *P = &C->P;
+	return !P->expo && P->nobs <= RD_BOOT_MAXN &&
+	       sqrt(lin[PS * P->np + PS]) > RD_BOOT_REL * C->p[PS];
+}
+
 /* Where the decay is known to a few per cent or worse, its linearised
  * standard errors are estimated at the estimate: a sigma drawn low comes
  * with a u_wd (~ sigma^3/2) drawn low, and error / u spreads wider than
@@ -2567,13 +2592,6 @@ static void rd_boot_widen(rd_fit *C, const double *lin, double *z, int stride, i
  * start-choice spread and the profile interval stay when larger); wd
  * alike; (sigma, wd) keep their correlation.  Deterministic: a fixed
  * seed.  Returns WHISKER_ENOMEM or WHISKER_OK. */
-static int rd_boot_applies(const rd_fit *C, const double *lin)
-{
-	const rd_prob *P = &C->P;
-	return !P->expo && P->nobs <= RD_BOOT_MAXN &&
-	       sqrt(lin[PS * P->np + PS]) > RD_BOOT_REL * C->p[PS];
-}
-
 static whisker_status rd_bootstrap_t(rd_fit *C, const double *lin)
 {
 	rd_prob *P = &C->P;
@@ -2923,23 +2941,6 @@ static whisker_status rd_fit_model(rd_fit *C, whisker_error *err)
 	return st;
 }
 
-/* A refit of C's model on [s, i1) into *D (a copy of C): from C's
- * parameters, else from scratch.  0 when it succeeded. */
-static int rd_refit_at(const rd_fit *C, size_t s, size_t i1, rd_fit *D)
-{
-	whisker_error e2;
-	whisker_error_clear(&e2);
-	*D = *C;
-	D->P.i1 = i1;
-	rd_set_start(D, s);
-	rd_shift_origin(&D->P, D->p, D->P.t0 - C->P.t0);
-	if (!rd_warm_refit(&D->P, D->p, D->H, &D->F))
-		return 0;
-	memcpy(D->p, C->p, sizeof D->p);
-	return rd_linear(&D->P, D->p) == HUGE_VAL ||
-	       fit_stage(&D->P, D->p, C->o, D->H, &D->F, C->r, &e2) != WHISKER_OK;
-}
-
 #define RD_KICK_ZETA 0.1   /* the kick's change point where zeta > 0.1, ... */
 #define RD_KICK_SPAN 0.5   /* ... over later starts within half a period,  */
 #define RD_KICK_STEPS 24   /* ... in at most 24 steps; a later start is     */
@@ -2968,9 +2969,8 @@ static void rd_kick_change(rd_fit *C)
 	    !(p[PS] > RD_KICK_ZETA * hypot(p[PS], p[PW])) ||
 	    2 * M_PI / P->dt < RD_FS_FD * fabs(p[PW]))
 		return;
-	for (size_t i = P->i0; C->clip && i < P->i1; i++)
-		if (C->clip[i])
-			return;
+	if (rd_window_clipped(C))
+		return;
 	size_t K = (size_t)(RD_KICK_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
 	size_t step = K / RD_KICK_STEPS ? K / RD_KICK_STEPS : 1;
 	/* the starts compete over the decay and RD_KICK_TAIL decay times
@@ -3098,9 +3098,8 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 	    !(C->p[PS] > RD_FULL_ZETA * hypot(C->p[PS], C->p[PW])) ||
 	    !(2 * M_PI / P->dt < RD_FS_FD * fabs(C->p[PW])))
 		return WHISKER_OK;
-	for (size_t i = P->i0; C->clip && i < P->i1; i++)
-		if (C->clip[i])
-			return WHISKER_OK;
+	if (rd_window_clipped(C))
+		return WHISKER_OK;
 	/* the model over the window, with room for its extension back */
 	size_t m = P->i1 - P->i0, dof = P->nobs - (size_t)np;
 	double *ys = malloc(C->n * sizeof *ys), *mod = malloc((RD_MBLOCK + m) * sizeof *mod);
