@@ -365,12 +365,13 @@ static void fft(double *re, double *im, size_t n)
 	}
 }
 
-/* Angular frequency of the spectrum peak of the window (box-averaged
- * by up to 8, linearly resampled when non-uniform, detrended, zero-padded
- * x2, parabolic interpolation).  Returns 0 when the peak is at DC. */
-static double spectrum_peak(const rd_prob *P, double base, whisker_status *st)
+/* Angular frequency of the spectrum peak of the first m samples of the
+ * window (box-averaged by up to 8, linearly resampled when non-uniform,
+ * detrended, zero-padded x2, parabolic interpolation); *score: the peak's
+ * significance (below).  Returns 0 when the peak is at DC. */
+static double spectrum_window(const rd_prob *P, double base, size_t m, double *score,
+                              whisker_status *st)
 {
-	size_t m = P->i1 - P->i0;
 	size_t box = (m + RD_FFT_MAX - 1) / RD_FFT_MAX;
 	if (box > 8)
 		box = 8;
@@ -438,12 +439,52 @@ static double spectrum_peak(const rd_prob *P, double base, whisker_status *st)
 		if (dd < 0)
 			kk += 0.5 * (a - c) / dd;
 	}
+	/* the significance of the peak: the power of noise over the median
+	 * (ln 2 x the mean) beats q ln 2 x the median in one bin with
+	 * probability e^(-q ln 2), in one of the nk bins with about nk times
+	 * that; *score = -ln of that (~0 for a window of noise) */
+	size_t nk = nfft / 2 - 1;
+	for (size_t k = 1; k < nfft / 2; k++)
+		im[k - 1] = re[k] * re[k] + im[k] * im[k];
+	qsort(im, nk, sizeof *im, cmp_double);
+	*score = im[nk / 2] > 0 ? M_LN2 * best / im[nk / 2] - log((double)nk) : HUGE_VAL;
 	free(re);
 	free(im);
 	*st = WHISKER_OK;
 	if (kb < 2)
 		return 0;
 	return 2 * M_PI * kk / ((double)nfft * h);
+}
+
+#define RD_SPEC_MIN 64   /* the shortest window of spectrum_peak          */
+#define RD_SPEC_GAIN 8   /* more significant than the whole's by e^8       */
+#define RD_SPEC_HOLD 4   /* the decay lies within 4 x that window          */
+
+/* Angular frequency of the spectrum peak of the window, 0 at DC.  A
+ * ring-down much shorter than its window (a long record, most of it
+ * baseline) holds a peak that the noise of the whole window drowns (a
+ * 20 Hz, zeta 0.3 decay of 0.1 s at 15 dB in 10 s at 2 kHz: its peak
+ * stands no higher than noise would, score -0.9; over the first 618
+ * samples 22): of the window's first halves, quarters, ... (down to
+ * RD_SPEC_MIN samples) the one whose peak is the most significant, when
+ * that is more so than the whole window's by RD_SPEC_GAIN.  *span: then
+ * RD_SPEC_HOLD x that window's length (where the decay lies: the initial
+ * estimates look there), else 0. */
+static double spectrum_peak(const rd_prob *P, double base, size_t *span, whisker_status *st)
+{
+	size_t m = P->i1 - P->i0;
+	double score, w = spectrum_window(P, base, m, &score, st);
+	double best = score + RD_SPEC_GAIN;
+	*span = 0;
+	for (size_t L = m / 2; !*st && score < RD_SPEC_GAIN && L >= RD_SPEC_MIN; L /= 2) {
+		double s2, w2 = spectrum_window(P, base, L, &s2, st);
+		if (!*st && s2 > best) {
+			best = s2;
+			w = w2;
+			*span = RD_SPEC_HOLD * L < m ? RD_SPEC_HOLD * L : 0;
+		}
+	}
+	return *st ? 0 : w;
 }
 
 /* Complex demodulation at w: per block of about one cycle (>= 8 samples),
@@ -672,6 +713,9 @@ typedef struct {
 	size_t irel;               /* detected release (first free sample)    */
 	double base, noise;        /* tail median; noise standard deviation  */
 	double w;                  /* spectral estimate of wd, rad/s         */
+	size_t span;               /* > 0: the decay lies in the first span  */
+	                           /* samples of a longer window (the initial */
+	                           /* estimates look there; spectrum_peak)    */
 	rd_prob P;
 	double p[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], F;
 	int oscillating;
@@ -893,7 +937,8 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 			S.t = t; S.y = y; S.i0 = w0; S.i1 = w1; S.q = 1; S.t0 = t[w0];
 			S.uniform = 1;
 			/* a replicate (rd_bootstrap_full): the fit's wd */
-			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &st2);
+			size_t span; /* (the lobes are sought over the whole window) */
+			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &span, &st2);
 			double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
 			if (st2 == WHISKER_OK && wsp > 0)
 				hw = (size_t)(2 * M_PI / wsp / dt / (2 * RD_LOBE_SMOOTH));
@@ -1139,7 +1184,8 @@ static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
 	/* omega_d from the spectrum (a replicate, rd_bootstrap_full: the
 	 * fit's) */
 	st = WHISKER_OK;
-	C->w = C->seed ? fabs(C->seed[PW]) : spectrum_peak(P, C->base, &st);
+	C->span = 0;
+	C->w = C->seed ? fabs(C->seed[PW]) : spectrum_peak(P, C->base, &C->span, &st);
 	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
 	return rd_fit_model(C, err);
@@ -1800,10 +1846,16 @@ static int rd_estimate_osc(rd_fit *C, whisker_status *st)
 	double us = 0, dw = 0, s1 = NAN;
 
 	*st = WHISKER_OK;
+	P->expo = 0;
+	P->np = P->drift ? 6 : 5;
+	/* where the decay lies (a long record's baseline only dilutes) */
+	rd_prob E = *P;
+	if (C->span && E.i0 + C->span < E.i1)
+		E.i1 = E.i0 + C->span;
 	/* a replicate of a fit: from the fit's values (the basin is known) */
 	for (int it = C->seed ? 2 : 0; it < 2; it++) {
 		rd_demod D;
-		if (demodulate(P, w, C->base, 0, C->noise, &D) < 0) {
+		if (demodulate(&E, w, C->base, 0, C->noise, &D) < 0) {
 			*st = WHISKER_ENOMEM;
 			return -1;
 		}
@@ -1814,13 +1866,11 @@ static int rd_estimate_osc(rd_fit *C, whisker_status *st)
 		w += dw;
 		sg = s1;
 	}
-	P->expo = 0;
-	P->np = P->drift ? 6 : 5;
 	if (C->seed) {
 		sg = C->seed[PS];
 		w = fabs(C->seed[PW]);
 	}
-	rd_prob S = grid_problem(P);
+	rd_prob S = grid_problem(&E);
 	/* sigma unknown (heavy damping, short record): best of a grid */
 	if (!(sg > 0) || !isfinite(sg)) {
 		double best = HUGE_VAL, bw = w, bs = 0;

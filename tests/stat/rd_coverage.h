@@ -9,6 +9,7 @@
  *  - the record: a pre-trigger stretch of 0..0.3 of the decay's length,
  *    then L/sigma with L uniform in 3..8 time constants (at most 50..400
  *    periods for light damping, at least 3 periods for heavy damping);
+ *    (with tail > 1, tail x that long: a decay followed by baseline);
  *  - amplitude, offset (up to +-1 amplitude) and drift (up to +-0.3
  *    amplitude over the record).
  * The fit runs with the library's defaults.  A result counts as covering
@@ -27,6 +28,8 @@ typedef struct {
 	double fs, zeta, snr;
 	double spp; /* > 0: fn within 10 % of fs/spp (samples per period)
 	             * instead of the sampling rate's band                 */
+	double tail; /* > 1: the record after the kick lasts tail x the
+	              * decay's drawn length (baseline after the decay)    */
 } rdc_corner;
 
 typedef struct {
@@ -58,7 +61,8 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 	synth_rng g;
 	double lo, hi;
 	synth_seed(&g, 0x5eed0000ULL + (uint64_t)k * 7919 +
-	           (uint64_t)(c->fs * 13 + c->zeta * 1e5 + c->snr * 101 + c->spp * 7));
+	           (uint64_t)(c->fs * 13 + c->zeta * 1e5 + c->snr * 101 + c->spp * 7 +
+	                      (c->tail > 1 ? c->tail * 17 : 0)));
 	rdc_band(c->fs, &lo, &hi);
 	if (c->spp > 0) {
 		lo = c->fs / c->spp / 1.1;
@@ -76,6 +80,8 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 	if (dur < 3 * per)
 		dur = 3 * per;
 	p.t_pre = 0.3 * synth_uniform(&g) * dur;
+	if (c->tail > 1)
+		dur *= c->tail;
 	p.A = 0.01 * (0.5 + synth_uniform(&g));
 	p.offset = (synth_uniform(&g) - 0.5) * 2 * p.A;
 	p.drift = (synth_uniform(&g) - 0.5) * 0.6 * p.A / (dur + p.t_pre);
