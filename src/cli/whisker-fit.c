@@ -489,6 +489,14 @@ static whisker_status fit_rd_file(options *o, const whisker_rd_opts *ro, const c
 	whisker_status st = read_impulse(o, path, k, err);
 	if (!st) {
 		st = whisker_fit_ringdown(k->v[0], k->v[1], k->n, ro, r, err);
+		/* the search for the free decay got lost (several contacts at
+		 * a poor SNR, a long record): the user can set it by hand */
+		if (st == WHISKER_ENOSOLUTION && err && !isfinite(ro->t_from) &&
+		    strstr(err->msg, "did not converge")) {
+			size_t l = strlen(err->msg);
+			snprintf(err->msg + l, sizeof err->msg - l,
+			         "; --from T (at the release) and --to T set the free decay by hand");
+		}
 		st = whisker_log_locate(&k->log, st, err);
 	}
 	return st;

@@ -14,7 +14,7 @@
  * outside 93..97 % in 14 % of corners, so the band means something only
  * over some 2000 (sd 0.49 %, the band +-4 sd).
  *
- * usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-l TAIL] [-v] [-d K]
+ * usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-l TAIL] [-b PRE] [-v] [-d K]
  * -d K writes realisation K of the corner -c as a lab log (t, theta).
  * -p SPP draws fn within 10 % of fs/SPP in every corner (coarse sampling:
  * at 8 to 12 samples a period and zeta 0.3, fd was covered in 88 to 91 %
@@ -29,6 +29,8 @@
  * spectrum of the whole window once missed the decay's peak: 2 kHz,
  * zeta 0.3, 20 dB refused 11 % of 200 records, zeta 0.5 refused 23 % and
  * fitted 9.5 % as exponential; now 4 % and 12 %, as at the usual length).
+ * -b PRE puts PRE times the decay's drawn length of baseline more before
+ * the kick (a tap late in a long log).
  * exits 1 when a corner's coverage lies outside 93..97 % (-n >= 200). */
 #include "rd_coverage.h"
 
@@ -39,8 +41,8 @@ int main(int argc, char **argv)
 	static const double fsv[] = { 200, 2000, 20000 }, zv[] = { 0.005, 0.05, 0.1, 0.2, 0.3, 0.5 },
 	                    sv[] = { 10, 20, 40 };
 	int n = 2000, verbose = 0, one = 0, bad = 0, dump = -1;
-	double spp = 0, tail = 0;
-	rdc_corner c1 = { 0, 0, 0, 0, 0 };
+	double spp = 0, tail = 0, pre = 0;
+	rdc_corner c1 = { 0, 0, 0, 0, 0, 0 };
 	for (int i = 1; i < argc; i++) {
 		if (!strcmp(argv[i], "-n") && i + 1 < argc) {
 			n = atoi(argv[++i]);
@@ -62,17 +64,24 @@ int main(int argc, char **argv)
 				fprintf(stderr, "rd_coverage: -l TAIL: a record at least as long as the decay\n");
 				return 64;
 			}
+		} else if (!strcmp(argv[i], "-b") && i + 1 < argc) {
+			pre = atof(argv[++i]);
+			if (!(pre >= 0)) {
+				fprintf(stderr, "rd_coverage: -b PRE: baseline before the kick, >= 0 decay lengths\n");
+				return 64;
+			}
 		} else if (!strcmp(argv[i], "-d") && i + 1 < argc) {
 			dump = atoi(argv[++i]);
 		} else if (!strcmp(argv[i], "-v")) {
 			verbose = 1;
 		} else {
-			fprintf(stderr, "usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-l TAIL] [-v] [-d K]\n");
+			fprintf(stderr, "usage: rd_coverage [-n N] [-c FS,ZETA,SNR] [-p SPP] [-l TAIL] [-b PRE] [-v] [-d K]\n");
 			return 64;
 		}
 	}
 	c1.spp = spp;
 	c1.tail = tail;
+	c1.pre = pre;
 	size_t nmax = 1u << 20;
 	double *t = malloc(nmax * sizeof *t), *y = malloc(nmax * sizeof *y);
 	if (!t || !y)
@@ -95,7 +104,7 @@ int main(int argc, char **argv)
 	for (int a = 0; a < 3; a++)
 		for (int b = 0; b < 6; b++)
 			for (int s = 0; s < 3; s++) {
-				rdc_corner c = { fsv[a], zv[b], sv[s], spp, tail };
+				rdc_corner c = { fsv[a], zv[b], sv[s], spp, tail, pre };
 				if (one)
 					c = c1;
 				rdc_stats st = rdc_run(&c, n, t, y, nmax, verbose);

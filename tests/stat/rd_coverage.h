@@ -9,7 +9,8 @@
  *  - the record: a pre-trigger stretch of 0..0.3 of the decay's length,
  *    then L/sigma with L uniform in 3..8 time constants (at most 50..400
  *    periods for light damping, at least 3 periods for heavy damping);
- *    (with tail > 1, tail x that long: a decay followed by baseline);
+ *    (with tail > 1, tail x that long: a decay followed by baseline;
+ *    with pre > 0, pre x the decay's length more baseline before it);
  *  - amplitude, offset (up to +-1 amplitude) and drift (up to +-0.3
  *    amplitude over the record).
  * The fit runs with the library's defaults.  A result counts as covering
@@ -30,6 +31,8 @@ typedef struct {
 	             * instead of the sampling rate's band                 */
 	double tail; /* > 1: the record after the kick lasts tail x the
 	              * decay's drawn length (baseline after the decay)    */
+	double pre;  /* > 0: pre x the decay's drawn length of baseline
+	              * more before the kick                               */
 } rdc_corner;
 
 typedef struct {
@@ -62,7 +65,7 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 	double lo, hi;
 	synth_seed(&g, 0x5eed0000ULL + (uint64_t)k * 7919 +
 	           (uint64_t)(c->fs * 13 + c->zeta * 1e5 + c->snr * 101 + c->spp * 7 +
-	                      (c->tail > 1 ? c->tail * 17 : 0)));
+	                      (c->tail > 1 ? c->tail * 17 : 0) + (c->pre > 0 ? c->pre * 19 : 0)));
 	rdc_band(c->fs, &lo, &hi);
 	if (c->spp > 0) {
 		lo = c->fs / c->spp / 1.1;
@@ -80,6 +83,8 @@ static size_t rdc_record(const rdc_corner *c, int k, double *t, double *y, size_
 	if (dur < 3 * per)
 		dur = 3 * per;
 	p.t_pre = 0.3 * synth_uniform(&g) * dur;
+	if (c->pre > 0)
+		p.t_pre += c->pre * dur;
 	if (c->tail > 1)
 		dur *= c->tail;
 	p.A = 0.01 * (0.5 + synth_uniform(&g));
