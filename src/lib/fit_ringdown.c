@@ -469,8 +469,10 @@ static double spectrum_window(const rd_prob *P, double base, size_t m, double *s
  * RD_SPEC_MIN samples) the one whose peak is the most significant, when
  * that is more so than the whole window's by RD_SPEC_GAIN.  *span: then
  * RD_SPEC_HOLD x that window's length (where the decay lies: the initial
- * estimates look there), else 0. */
-static double spectrum_peak(const rd_prob *P, double base, size_t *span, whisker_status *st)
+ * estimates look there), else 0; *sig (may be NULL): the significance of
+ * the peak taken. */
+static double spectrum_peak(const rd_prob *P, double base, size_t *span, double *sig,
+                            whisker_status *st)
 {
 	size_t m = P->i1 - P->i0;
 	double score, w = spectrum_window(P, base, m, &score, st);
@@ -484,6 +486,8 @@ static double spectrum_peak(const rd_prob *P, double base, size_t *span, whisker
 			*span = RD_SPEC_HOLD * L < m ? RD_SPEC_HOLD * L : 0;
 		}
 	}
+	if (sig)
+		*sig = *span ? best : score;
 	return *st ? 0 : w;
 }
 
@@ -868,11 +872,19 @@ static void lobe_stats(const double *y, const double *t, double b0, double b1,
 			L->last_hi = i;
 }
 
+/* What rd_lobe_find saw: the moving average's half width (0: none), the
+ * big lobes, the last one's last sample above its level. */
+typedef struct {
+	size_t hw;
+	size_t nbig, last_hi;
+} rd_lobe_info;
+
 /* A sample inside the last free decay, to start the first fit from: past
  * the level of the last held (long) lobe, or of the first big lobe when
  * none is held; (size_t)-1 when no lobe stands above the noise or out of
- * memory (*nomem). */
-static size_t rd_lobe_start(rd_fit *C, int *nomem)
+ * memory (*nomem).  hw_set: the moving average's half width at a poor
+ * SNR, (size_t)-1 for 1/24 of the spectrum's period. */
+static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I)
 {
 	const double *y = C->y, *t = C->t;
 	double h = RD_LOBE_HYST * C->noise;
@@ -930,7 +942,9 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 			if (!(C->clip && C->clip[i]))
 				big_raw = fmax(big_raw, fabs(y[i] - (b0 + b1 * t[i])));
 		size_t hw = 0;
-		if (big_raw < RD_LOBE_POOR * C->noise) {
+		if (big_raw < RD_LOBE_POOR * C->noise && hw_set != (size_t)-1) {
+			hw = hw_set;
+		} else if (big_raw < RD_LOBE_POOR * C->noise) {
 			rd_prob S;
 			whisker_status st2 = WHISKER_OK;
 			memset(&S, 0, sizeof S);
@@ -938,13 +952,14 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 			S.uniform = 1;
 			/* a replicate (rd_bootstrap_full): the fit's wd */
 			size_t span; /* (the lobes are sought over the whole window) */
-			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &span, &st2);
+			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &span, NULL, &st2);
 			double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
 			if (st2 == WHISKER_OK && wsp > 0)
 				hw = (size_t)(2 * M_PI / wsp / dt / (2 * RD_LOBE_SMOOTH));
 			if (hw > (w1 - w0) / 16)
 				hw = (w1 - w0) / 16;
 		}
+		I->hw = hw;
 		if (hw >= 1 && (ys = malloc(C->n * sizeof *ys)) != NULL) {
 			double sum = 0;
 			size_t a = w0, b = w0; /* the box [a, b) around i */
@@ -1057,6 +1072,12 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 			break;
 		}
 	}
+	I->nbig = 0;
+	for (size_t k = 0; k < ns; k++)
+		if (L[k].peak >= RD_LOBE_BIG * big) {
+			I->nbig++;
+			I->last_hi = L[k].last_hi;
+		}
 	if (pick != (size_t)-1) {
 		/* a contact can span several lobes: past the last long one, to
 		 * the peak of the first normal lobe after it */
@@ -1082,6 +1103,46 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 	free(L);
 	free(ys);
 	return res;
+}
+
+#define RD_LOBE_RESMOOTH 2 /* a free decay's period 2 x shorter than the whole's */
+
+/* rd_lobe_find, and again with a narrower moving average where that one
+ * was set by holds: at a poor SNR the spectrum of a record of several
+ * holds peaks at their low frequency, and a moving average over 1/12 of
+ * that period wipes out the free swings between and after them (two
+ * 0.1 s holds at 12 dB, 20 Hz, zeta 0.3: 1/12 of 0.7 s); the big lobes
+ * are then the holds, none longer than the others, and the first start
+ * fell in the first hold.  With two or more big lobes, the spectrum
+ * after the last of them (the last release and the free decay) gives the
+ * period, when its peak is significant (not the noise after a noise
+ * lobe) and RD_LOBE_RESMOOTH x shorter. */
+static size_t rd_lobe_start(rd_fit *C, int *nomem)
+{
+	rd_lobe_info I = { 0, 0, 0 };
+	size_t res = rd_lobe_find(C, (size_t)-1, nomem, &I);
+	if (*nomem || C->seed || I.nbig < 2 || I.hw < 2 ||
+	    I.last_hi + RD_SPEC_MIN > C->w1)
+		return res;
+	rd_prob S;
+	memset(&S, 0, sizeof S);
+	S.t = C->t; S.y = C->y; S.i0 = I.last_hi; S.i1 = C->w1; S.q = 1; S.t0 = C->t[S.i0];
+	S.uniform = 1;
+	whisker_status st = WHISKER_OK;
+	size_t span;
+	double sig, w = spectrum_peak(&S, C->base, &span, &sig, &st);
+	double dt = (C->t[C->w1 - 1] - C->t[C->w0]) / (double)(C->w1 - C->w0 - 1);
+	if (st == WHISKER_ENOMEM)
+		*nomem = 1;
+	if (st || !(w > 0) || !(sig >= RD_SPEC_GAIN))
+		return res;
+	size_t hw = (size_t)(2 * M_PI / w / dt / (2 * RD_LOBE_SMOOTH));
+	if (!(hw * RD_LOBE_RESMOOTH < I.hw))
+		return res;
+	free(C->lpk);
+	C->lpk = NULL;
+	C->nlpk = 0;
+	return rd_lobe_find(C, hw, nomem, &I);
 }
 
 /* The free decay starts at sample i0: origin, grid step, uniform grid? */
@@ -1185,7 +1246,7 @@ static whisker_status rd_fit_from(rd_fit *C, size_t s0, whisker_error *err)
 	 * fit's) */
 	st = WHISKER_OK;
 	C->span = 0;
-	C->w = C->seed ? fabs(C->seed[PW]) : spectrum_peak(P, C->base, &C->span, &st);
+	C->w = C->seed ? fabs(C->seed[PW]) : spectrum_peak(P, C->base, &C->span, NULL, &st);
 	if (st)
 		return whisker_fail(err, st, NULL, 0, NULL, "out of memory");
 	return rd_fit_model(C, err);

@@ -22,10 +22,10 @@
 int main(void)
 {
 	static const rdc_corner cv[] = {
-		{ 200, 0.05, 10, 0 },
-		{ 2000, 0.05, 20, 0 },
-		{ 2000, 0.2, 20, 0 }, /* once started in the pre-trigger: |z| 17.6 */
-		{ 20000, 0.005, 20, 0 },
+		{ 200, 0.05, 10, 0, 0, 0 },
+		{ 2000, 0.05, 20, 0, 0, 0 },
+		{ 2000, 0.2, 20, 0, 0, 0 }, /* once started in the pre-trigger: |z| 17.6 */
+		{ 20000, 0.005, 20, 0, 0, 0 },
 	};
 	size_t nmax = 1u << 20;
 	double *t = malloc(nmax * sizeof *t), *y = malloc(nmax * sizeof *y);
@@ -53,7 +53,7 @@ int main(void)
 		 * error / u spread wider than the normal's (1000 realisations:
 		 * fd covered 92.6 %, rms z 1.09, before the bootstrap-t
 		 * calibration of the intervals) */
-		rdc_corner c = { 200, 0.2, 10, 0 };
+		rdc_corner c = { 200, 0.2, 10, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 1000, t, y, nmax, 0);
 		double fw = (double)s.cw / s.fits, zw = sqrt(s.zw2 / s.fits);
 		ok(s.fits >= 750 && fw >= 0.93 && fw <= 0.97 && zw <= 1.07,
@@ -61,7 +61,7 @@ int main(void)
 		   100 * fw, zw, s.fits);
 	}
 	{
-		rdc_corner c = { 200, 0.3, 10, 0 };
+		rdc_corner c = { 200, 0.3, 10, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 2000, t, y, nmax, 0);
 		double fw = (double)s.cw / s.fits;
 		ok(s.fits >= 800 && fw >= 0.93 && fw <= 0.97,
@@ -69,14 +69,14 @@ int main(void)
 		   100 * fw, s.fits);
 	}
 	{
-		static const rdc_corner cz2[] = { { 2000, 0.2, 10, 0 }, { 2000, 0.3, 10, 0 } };
+		static const rdc_corner cz2[] = { { 2000, 0.2, 10, 0, 0, 0 }, { 2000, 0.3, 10, 0, 0, 0 } };
 		rdc_stats s = rdc_pool(cz2, 2, 2000, t, y, nmax);
 		double fz = (double)s.cz / s.fits;
 		ok(s.fits >= 2400 && fz >= 0.93 && fz <= 0.97,
 		   "fs 2 kHz, zeta 0.2..0.3, 10 dB: zeta covered %.1f %% in 93..97 %% (%d fits)", 100 * fz, s.fits);
 	}
 	{
-		static const rdc_corner ch[] = { { 200, 0.5, 20, 0 }, { 2000, 0.5, 20, 0 }, { 20000, 0.5, 20, 0 } };
+		static const rdc_corner ch[] = { { 200, 0.5, 20, 0, 0, 0 }, { 2000, 0.5, 20, 0, 0, 0 }, { 20000, 0.5, 20, 0, 0, 0 } };
 		rdc_stats s = rdc_pool(ch, 3, 200, t, y, nmax);
 		int fits = s.fits;
 		double sd = sqrt(0.95 * 0.05 / fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;
@@ -92,7 +92,7 @@ int main(void)
 		 * whole fit must cover (400 realisations each at 2 kHz, zeta
 		 * 0.3 and 20 kHz, zeta 0.2, 40 dB pooled: before, fd covered
 		 * 87.5 % and 88.7 %, rms z 1.27 and 1.22) */
-		static const rdc_corner cc[] = { { 2000, 0.3, 40, 10 }, { 20000, 0.2, 40, 10 } };
+		static const rdc_corner cc[] = { { 2000, 0.3, 40, 10, 0, 0 }, { 20000, 0.2, 40, 10, 0, 0 } };
 		rdc_stats s = rdc_pool(cc, 2, 400, t, y, nmax);
 		int fits = s.fits;
 		double sd = sqrt(0.95 * 0.05 / fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;

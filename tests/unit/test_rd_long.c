@@ -74,7 +74,7 @@ int main(void)
 		ok(fits == 5 && in == 5, "100 s records of the same decay: %d of 5 fit, %d within 3.29 u", fits, in);
 	}
 	{
-		rdc_corner c = { 2000, 0.5, 20, 0, 50 };
+		rdc_corner c = { 2000, 0.5, 20, 0, 50, 0 };
 		rdc_stats s = rdc_run(&c, 50, t, y, nmax, 0);
 		ok(s.other == 0 && s.refused + s.expo <= 10,
 		   "tail x50, 2 kHz, zeta 0.5, 20 dB: %d refused and %d exponential of 50 (<= 10)",

@@ -58,7 +58,7 @@ int main(void)
 		   s.both, s.fits);
 	}
 	{
-		rdc_corner c = { 20000, 0.5, 10 };
+		rdc_corner c = { 20000, 0.5, 10, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
 		ok(s.expo == 0 && s.other == 0,
 		   "zeta 0.5 at 20 kHz, 10 dB: no exponential fit returned (%d of 200; %d refused)", s.expo,
@@ -70,7 +70,7 @@ int main(void)
 	{
 		/* heavy damping at 20 dB: fits of noise with no peak above it
 		 * once came back 23 u off */
-		rdc_corner c = { 2000, 0.5, 20 };
+		rdc_corner c = { 2000, 0.5, 20, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
 		ok(fmax(s.zs_max, fmax(s.zw_max, s.zz_max)) <= 6,
 		   "zeta 0.5 at 2 kHz, 20 dB: worst |z| sigma %.2f, fd %.2f, zeta %.2f <= 6 (%d refused)",
@@ -79,7 +79,7 @@ int main(void)
 	{
 		/* heavy damping at 40 dB: the data-chosen start once left fd
 		 * covered in 88.5 % only (the start-choice spread) */
-		rdc_corner c = { 2000, 0.5, 40 };
+		rdc_corner c = { 2000, 0.5, 40, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
 		double sd = sqrt(0.95 * 0.05 / s.fits), lo = 0.95 - 3 * sd, hi = 0.95 + 3 * sd;
 		double fs = (double)s.cs / s.fits, fw = (double)s.cw / s.fits, fz = (double)s.cz / s.fits;
@@ -109,7 +109,7 @@ int main(void)
 		   st, zs, zw);
 	}
 	for (int b = 0; b < 2; b++) {
-		rdc_corner c = { 2000, b ? 0.05 : 0.005, 10 };
+		rdc_corner c = { 2000, b ? 0.05 : 0.005, 10, 0, 0, 0 };
 		rdc_stats s = rdc_run(&c, 200, t, y, nmax, 0);
 		ok(s.other == 0 && s.refused <= 2,
 		   "zeta %g at 2 kHz, 10 dB: a clean single decay is not refused (%d of 200 refused)", c.zeta,

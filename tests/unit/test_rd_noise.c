@@ -25,7 +25,7 @@
 static void colored(double fs, double zeta, double snr, double rho, int n, double lo_min,
                     double *t, double *y, size_t nmax)
 {
-	rdc_corner c = { fs, zeta, INFINITY };
+	rdc_corner c = { fs, zeta, INFINITY, 0, 0, 0 };
 	synth_rng g;
 	synth_seed(&g, 777);
 	int fits = 0, cs = 0, cw = 0, other = 0;

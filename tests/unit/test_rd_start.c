@@ -19,7 +19,7 @@
 int main(void)
 {
 	static const rdc_corner cv[] = {
-		{ 2000, 0.5, 10, 0 }, { 2000, 0.3, 10, 0 }, { 200, 0.3, 10, 0 },
+		{ 2000, 0.5, 10, 0, 0, 0 }, { 2000, 0.3, 10, 0, 0, 0 }, { 200, 0.3, 10, 0, 0, 0 },
 	};
 	size_t nmax = 1u << 20;
 	double *t = malloc(nmax * sizeof *t), *y = malloc(nmax * sizeof *y);
@@ -43,12 +43,12 @@ int main(void)
 	   "10 dB, zeta 0.3..0.5: %d of %d fits start at the record's first sample, 2 or more samples before the kick (<= 1 %%)",
 	   early, fits);
 	{
-		static const rdc_corner ce[] = { { 200, 0.2, 10, 0 }, { 200, 0.3, 10, 0 } };
+		static const rdc_corner ce[] = { { 200, 0.2, 10, 0, 0, 0 }, { 200, 0.3, 10, 0, 0, 0 } };
 		rdc_stats s = rdc_pool(ce, 2, 1000, t, y, nmax);
 		ok(s.fits >= 1000 && s.early <= 0.045 * s.fits,
 		   "200 Hz, zeta 0.2..0.3, 10 dB: %d of %d fits start before the kick (<= 4.5 %%)", s.early, s.fits);
 	}
-	rdc_corner c = { 2000, 0.5, 10, 0 };
+	rdc_corner c = { 2000, 0.5, 10, 0, 0, 0 };
 	rdc_stats s = rdc_run(&c, 2000, t, y, nmax, 0);
 	double fs = (double)s.cs / s.fits;
 	ok(s.fits >= 150 && fs >= 0.93 && fs <= 0.97,
