@@ -872,10 +872,12 @@ static void lobe_stats(const double *y, const double *t, double b0, double b1,
 			L->last_hi = i;
 }
 
-/* What rd_lobe_find saw: the moving average's half width (0: none), the
- * big lobes, the last one's last sample above its level. */
+/* What rd_lobe_find saw: the moving average's half width (0: none),
+ * whether a lobe was held (or outgrew the one before), the big lobes, the
+ * last one's last sample above its level. */
 typedef struct {
 	size_t hw;
+	int held;
 	size_t nbig, last_hi;
 } rd_lobe_info;
 
@@ -1072,6 +1074,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 			break;
 		}
 	}
+	I->held = pick != (size_t)-1;
 	I->nbig = 0;
 	for (size_t k = 0; k < ns; k++)
 		if (L[k].peak >= RD_LOBE_BIG * big) {
@@ -1106,6 +1109,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 }
 
 #define RD_LOBE_RESMOOTH 2 /* a free decay's period 2 x shorter than the whole's */
+#define RD_LOBE_CYCLES 4   /* ... of which that stretch holds 4 or more      */
 
 /* rd_lobe_find, and again with a narrower moving average where that one
  * was set by holds: at a poor SNR the spectrum of a record of several
@@ -1116,10 +1120,13 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
  * fell in the first hold.  With two or more big lobes, the spectrum
  * after the last of them (the last release and the free decay) gives the
  * period, when its peak is significant (not the noise after a noise
- * lobe) and RD_LOBE_RESMOOTH x shorter. */
+ * lobe), RD_LOBE_RESMOOTH x shorter and RD_LOBE_CYCLES x shorter than the
+ * stretch (not the edge of a step); the lobes of that narrower
+ * average count when they show a held lobe (a step of the baseline in
+ * noise shows none, and stays refused). */
 static size_t rd_lobe_start(rd_fit *C, int *nomem)
 {
-	rd_lobe_info I = { 0, 0, 0 };
+	rd_lobe_info I = { 0, 0, 0, 0 };
 	size_t res = rd_lobe_find(C, (size_t)-1, nomem, &I);
 	if (*nomem || C->seed || I.nbig < 2 || I.hw < 2 ||
 	    I.last_hi + RD_SPEC_MIN > C->w1)
@@ -1134,15 +1141,24 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 	double dt = (C->t[C->w1 - 1] - C->t[C->w0]) / (double)(C->w1 - C->w0 - 1);
 	if (st == WHISKER_ENOMEM)
 		*nomem = 1;
-	if (st || !(w > 0) || !(sig >= RD_SPEC_GAIN))
+	if (st || !(w > 0) || !(sig >= RD_SPEC_GAIN) ||
+	    2 * M_PI / w > (double)(S.i1 - S.i0) * dt / RD_LOBE_CYCLES)
 		return res;
 	size_t hw = (size_t)(2 * M_PI / w / dt / (2 * RD_LOBE_SMOOTH));
 	if (!(hw * RD_LOBE_RESMOOTH < I.hw))
 		return res;
-	free(C->lpk);
+	size_t *lpk = C->lpk, nlpk = C->nlpk;
 	C->lpk = NULL;
 	C->nlpk = 0;
-	return rd_lobe_find(C, hw, nomem, &I);
+	size_t res2 = rd_lobe_find(C, hw, nomem, &I);
+	if (!*nomem && I.held) {
+		free(lpk);
+		return res2;
+	}
+	free(C->lpk);
+	C->lpk = lpk;
+	C->nlpk = nlpk;
+	return res;
 }
 
 /* The free decay starts at sample i0: origin, grid step, uniform grid? */
