@@ -881,6 +881,24 @@ typedef struct {
 	size_t nbig, last_hi;
 } rd_lobe_info;
 
+/* The spectrum peak of the window's samples [i0, w1) (uniform time
+ * step: the window's mean), *sig its significance (spectrum_peak), and
+ * the half width of a moving average over 1/12 of its period (*hw; 0
+ * when there is no peak above DC). */
+static double rd_lobe_spectrum(const rd_fit *C, size_t i0, double *sig, size_t *hw,
+                               whisker_status *st)
+{
+	rd_prob S;
+	memset(&S, 0, sizeof S);
+	S.t = C->t; S.y = C->y; S.i0 = i0; S.i1 = C->w1; S.q = 1; S.t0 = C->t[i0];
+	S.uniform = 1;
+	size_t span;
+	double w = spectrum_peak(&S, C->base, &span, sig, st);
+	double dt = (C->t[C->w1 - 1] - C->t[C->w0]) / (double)(C->w1 - C->w0 - 1);
+	*hw = *st == WHISKER_OK && w > 0 ? (size_t)(2 * M_PI / w / dt / (2 * RD_LOBE_SMOOTH)) : 0;
+	return w;
+}
+
 /* A sample inside the last free decay, to start the first fit from: past
  * the level of the last held (long) lobe, or of the first big lobe when
  * none is held; (size_t)-1 when no lobe stands above the noise or out of
@@ -947,17 +965,16 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 		if (big_raw < RD_LOBE_POOR * C->noise && hw_set != (size_t)-1) {
 			hw = hw_set;
 		} else if (big_raw < RD_LOBE_POOR * C->noise) {
-			rd_prob S;
 			whisker_status st2 = WHISKER_OK;
-			memset(&S, 0, sizeof S);
-			S.t = t; S.y = y; S.i0 = w0; S.i1 = w1; S.q = 1; S.t0 = t[w0];
-			S.uniform = 1;
+			double sig;
 			/* a replicate (rd_bootstrap_full): the fit's wd */
-			size_t span; /* (the lobes are sought over the whole window) */
-			double wsp = C->seed ? fabs(C->seed[PW]) : spectrum_peak(&S, C->base, &span, NULL, &st2);
-			double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
-			if (st2 == WHISKER_OK && wsp > 0)
-				hw = (size_t)(2 * M_PI / wsp / dt / (2 * RD_LOBE_SMOOTH));
+			if (C->seed) {
+				double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
+				if (fabs(C->seed[PW]) > 0)
+					hw = (size_t)(2 * M_PI / fabs(C->seed[PW]) / dt / (2 * RD_LOBE_SMOOTH));
+			} else {
+				rd_lobe_spectrum(C, w0, &sig, &hw, &st2);
+			}
 			if (hw > (w1 - w0) / 16)
 				hw = (w1 - w0) / 16;
 		}
@@ -1131,21 +1148,15 @@ static size_t rd_lobe_start(rd_fit *C, int *nomem)
 	if (*nomem || C->seed || I.nbig < 2 || I.hw < 2 ||
 	    I.last_hi + RD_SPEC_MIN > C->w1)
 		return res;
-	rd_prob S;
-	memset(&S, 0, sizeof S);
-	S.t = C->t; S.y = C->y; S.i0 = I.last_hi; S.i1 = C->w1; S.q = 1; S.t0 = C->t[S.i0];
-	S.uniform = 1;
 	whisker_status st = WHISKER_OK;
-	size_t span;
-	double sig, w = spectrum_peak(&S, C->base, &span, &sig, &st);
+	size_t hw;
+	double sig, w = rd_lobe_spectrum(C, I.last_hi, &sig, &hw, &st);
 	double dt = (C->t[C->w1 - 1] - C->t[C->w0]) / (double)(C->w1 - C->w0 - 1);
 	if (st == WHISKER_ENOMEM)
 		*nomem = 1;
 	if (st || !(w > 0) || !(sig >= RD_SPEC_GAIN) ||
-	    2 * M_PI / w > (double)(S.i1 - S.i0) * dt / RD_LOBE_CYCLES)
-		return res;
-	size_t hw = (size_t)(2 * M_PI / w / dt / (2 * RD_LOBE_SMOOTH));
-	if (!(hw * RD_LOBE_RESMOOTH < I.hw))
+	    2 * M_PI / w > (double)(C->w1 - I.last_hi) * dt / RD_LOBE_CYCLES ||
+	    !(hw * RD_LOBE_RESMOOTH < I.hw))
 		return res;
 	size_t *lpk = C->lpk, nlpk = C->nlpk;
 	C->lpk = NULL;

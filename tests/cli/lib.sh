@@ -52,6 +52,11 @@ is_eq() {
 	if [ "$1" = "$2" ]; then ok 0 "$3"; else ok 1 "$3: got '$1', want '$2'"; fi
 }
 
+# within_u GOT U WANT K: |GOT - WANT| <= K U (status; empty cells fail)
+within_u() {
+	awk -v g="$1" -v u="$2" -v w="$3" -v k="$4" 'BEGIN { if (g == "" || u == "" || w == "") exit 1; d = g - w; if (d < 0) d = -d; exit !(d <= k * u) }'
+}
+
 # csv_get FILE COLUMN [ROW]: the cell of a CSV with a header (row 1 = first data row)
 csv_get() {
 	awk -F, -v c="$2" -v r="${3:-1}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next }

@@ -10,9 +10,6 @@ F="$WHISKER_BIN/whisker-fit"
 G="$WHISKER_BIN/whisker-gen"
 cd "$T" || exit 1
 
-within() {
-	awk -v g="$1" -v u="$2" -v w="$3" -v k="$4" 'BEGIN { if (g == "" || u == "" || w == "") exit 1; d = g - w; if (d < 0) d = -d; exit !(d <= k * u) }'
-}
 # the truth: sigma = zeta 2 pi fn, fd = fn sqrt(1 - zeta^2)
 sg0=$(awk 'BEGIN { printf "%.10g", 0.3 * 2 * 3.14159265358979 * 20 }')
 fd0=$(awk 'BEGIN { printf "%.10g", 20 * sqrt(1 - 0.09) }')
@@ -22,9 +19,9 @@ for n in 20000 200000; do
 	ok $? "$n-sample log of a 0.1 s ring-down: fits"
 	sg=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
 	fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
-	within "$sg" "$us" "$sg0" 3.29
+	within_u "$sg" "$us" "$sg0" 3.29
 	ok $? "  sigma $sg +- $us (truth $sg0)"
-	within "$fd" "$ufd" "$fd0" 3.29
+	within_u "$fd" "$ufd" "$fd0" 3.29
 	ok $? "  fd $fd +- $ufd (truth $fd0)"
 	is_eq "$(csv_get o.csv t_to)" "$(awk -v n=$n 'BEGIN { printf "%.10g", (n - 1) / 2000 }')" "  the window runs to the record's end"
 done

@@ -12,10 +12,6 @@ cd "$T" || exit 1
 truth() {
 	sed -n 's/^# truth: .*[ (]'"$2"' = \([-0-9.e+]*\).*/\1/p;s/^# truth: .*'"$2"' = \([-0-9.e+]*\) s$/\1/p' "$1" | head -1
 }
-# within GOT U WANT K: |GOT - WANT| <= K U
-within() {
-	awk -v g="$1" -v u="$2" -v w="$3" -v k="$4" 'BEGIN { if (g == "" || u == "" || w == "") exit 1; d = g - w; if (d < 0) d = -d; exit !(d <= k * u) }'
-}
 
 i=0
 for unit in rad deg mm V mV; do
@@ -27,9 +23,9 @@ for unit in rad deg mm V mV; do
 		ok $? "$unit, $proto: fits"
 		s=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
 		fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
-		within "$s" "$us" "$(truth p.csv sigma)" 4
+		within_u "$s" "$us" "$(truth p.csv sigma)" 4
 		ok $? "$unit, $proto: sigma $s +- $us (truth $(truth p.csv sigma))"
-		within "$fd" "$ufd" "$(truth p.csv fd)" 4
+		within_u "$fd" "$ufd" "$(truth p.csv fd)" 4
 		ok $? "$unit, $proto: fd $fd +- $ufd (truth $(truth p.csv fd))"
 		rel=$(sed -n 's/.*released at t = \([0-9.e+-]*\) s$/\1/p' p.csv)
 		awk -v a="$(csv_get o.csv t_from)" -v r="$rel" 'BEGIN { d = a - r; exit !(d > -0.004 && d < 0.03) }'
