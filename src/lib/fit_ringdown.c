@@ -67,6 +67,8 @@ typedef struct {
 
 static size_t count_obs(const rd_prob *P)
 {
+	if (!P->clip)
+		return (P->i1 - P->i0 + P->q - 1) / P->q;
 	size_t n = 0;
 	for (size_t i = P->i0; i < P->i1; i += P->q)
 		n += !(P->clip && P->clip[i]);
@@ -305,6 +307,50 @@ static int cmp_double(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
+/* The k-th smallest of a[0 .. n) (k < n), in place: a[k] then holds
+ * it, a[0 .. k) nothing larger and a[k + 1 .. n) nothing smaller (the
+ * value a sort would put at k, in O(n) on average: Wirth's selection by
+ * partition).  The values must not be NaN. */
+static double select_kth(double *a, size_t n, size_t k)
+{
+	long l = 0, m = (long)n - 1, kk = (long)k;
+	while (l < m) {
+		double x = a[kk];
+		long i = l, j = m;
+		do {
+			while (a[i] < x)
+				i++;
+			while (x < a[j])
+				j--;
+			if (i <= j) {
+				double tmp = a[i];
+				a[i] = a[j];
+				a[j] = tmp;
+				i++;
+				j--;
+			}
+		} while (i <= j);
+		if (j < kk)
+			l = i;
+		if (kk < i)
+			m = j;
+	}
+	return a[k];
+}
+
+/* The median of a[0 .. n), n > 0, in place (the mean of the middle two
+ * for even n). */
+static double median_in(double *a, size_t n)
+{
+	double hi = select_kth(a, n, n / 2);
+	if (n % 2)
+		return hi;
+	double lo = a[0];
+	for (size_t i = 1; i < n / 2; i++)
+		lo = fmax(lo, a[i]);
+	return 0.5 * (lo + hi);
+}
+
 /* Median of y[i0..i1) (at most 4001 evenly spaced samples). */
 static double median_of(const double *y, const unsigned char *clip, size_t i0, size_t i1)
 {
@@ -315,8 +361,7 @@ static double median_of(const double *y, const unsigned char *clip, size_t i0, s
 			buf[k++] = y[i];
 	if (!k)
 		return NAN;
-	qsort(buf, k, sizeof *buf, cmp_double);
-	return k % 2 ? buf[k / 2] : 0.5 * (buf[k / 2 - 1] + buf[k / 2]);
+	return median_in(buf, k);
 }
 
 /* Noise standard deviation from the MAD of second differences. */
@@ -329,8 +374,7 @@ static double noise_of(const double *y, size_t i0, size_t i1)
 	double buf[4002];
 	for (size_t i = i0 + 1; i + 1 < i1 && k < 4001; i += step)
 		buf[k++] = fabs(y[i + 1] - 2 * y[i] + y[i - 1]);
-	qsort(buf, k, sizeof *buf, cmp_double);
-	return buf[k / 2] / (0.67449 * sqrt(6.0));
+	return select_kth(buf, k, k / 2) / (0.67449 * sqrt(6.0));
 }
 
 /* In-place radix-2 complex FFT, n a power of 2. */
@@ -446,8 +490,8 @@ static double spectrum_window(const rd_prob *P, double base, size_t m, double *s
 	size_t nk = nfft / 2 - 1;
 	for (size_t k = 1; k < nfft / 2; k++)
 		im[k - 1] = re[k] * re[k] + im[k] * im[k];
-	qsort(im, nk, sizeof *im, cmp_double);
-	*score = im[nk / 2] > 0 ? M_LN2 * best / im[nk / 2] - log((double)nk) : HUGE_VAL;
+	double med = select_kth(im, nk, nk / 2);
+	*score = med > 0 ? M_LN2 * best / med - log((double)nk) : HUGE_VAL;
 	free(re);
 	free(im);
 	*st = WHISKER_OK;
@@ -731,6 +775,8 @@ typedef struct {
 	const double *seed;        /* a replicate's (sigma, wd) to start the */
 	                           /* oscillating fits from (rd_bootstrap_full) */
 	int full;                  /* errors from replicates of the whole fit */
+	int wgrid;                 /* the window's time grid: uniform with a */
+	                           /* margin (1), not (-1), not looked at (0) */
 } rd_fit;
 
 /* Finite samples, strictly increasing time. */
@@ -1180,7 +1226,18 @@ static void rd_set_start(rd_fit *C, size_t i0)
 
 	P->i0 = i0;
 	P->t0 = t[i0];
-	P->uniform = whisker_rd_uniform_grid_(t, P->i0, P->i1, &P->dt);
+	/* every stretch of a window uniform with a margin is uniform: its
+	 * step from its ends, as whisker_rd_uniform_grid_ takes it, without
+	 * a pass over its times (a long record's refits start at many
+	 * samples) */
+	if (!C->wgrid)
+		C->wgrid = whisker_rd_uniform_margin_(t, C->w0, C->w1) ? 1 : -1;
+	if (C->wgrid > 0 && i0 >= C->w0 && P->i1 <= C->w1 && P->i1 > i0 + 1) {
+		P->dt = (t[P->i1 - 1] - t[i0]) / (double)(P->i1 - i0 - 1);
+		P->uniform = 1;
+	} else {
+		P->uniform = whisker_rd_uniform_grid_(t, P->i0, P->i1, &P->dt);
+	}
 	C->r->uniform = P->uniform;
 	C->r->fs = 1 / P->dt;
 }
@@ -1719,8 +1776,11 @@ static double rd_misfit(const rd_fit *C, size_t *at)
 		return 0;
 	double mv[RD_MBLOCK];
 	size_t iend = P->i0 + bl * RD_BLOCKS, ia = P->i0, ka = 0;
-	for (size_t i = P->i0; i < iend; i++) {
-		size_t b = (i - P->i0) / bl;
+	for (size_t i = P->i0, b = 0, bend = P->i0 + bl; i < iend; i++) {
+		if (i == bend) {
+			b++;
+			bend += bl;
+		}
 		if (i == ia + ka) {
 			ia = i;
 			ka = iend - i < RD_MBLOCK ? iend - i : RD_MBLOCK;

@@ -23,6 +23,7 @@
  * direct form (exp, cos and sin per sample). */
 #include "rd_kernel.h"
 
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -34,6 +35,27 @@ int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
 
 	*dt = h;
 	/* in chunks, branch-free inside; kd = i - i0 exactly */
+	double kd = 0, t0 = t[i0];
+	for (size_t c0 = i0; c0 < i1; c0 += 1024) {
+		size_t c1 = c0 + 1024 < i1 ? c0 + 1024 : i1;
+		int bad = 0;
+		for (size_t i = c0; i < c1; i++, kd++)
+			bad |= fabs(t[i] - (t0 + kd * h)) > tol;
+		if (bad)
+			return 0;
+	}
+	return 1;
+}
+
+int whisker_rd_uniform_margin_(const double *t, size_t i0, size_t i1)
+{
+	size_t m = i1 - i0;
+	if (m < 2)
+		return 0;
+	double h = (t[i1 - 1] - t[i0]) / (double)(m - 1), tol = RD_UNIFORM_TOL / 8 * h;
+	/* the check's own rounding: t0 + k dt to a few ulps of the largest |t| */
+	if (!(4 * DBL_EPSILON * fmax(fabs(t[i0]), fabs(t[i1 - 1])) <= tol))
+		return 0;
 	double kd = 0, t0 = t[i0];
 	for (size_t c0 = i0; c0 < i1; c0 += 1024) {
 		size_t c1 = c0 + 1024 < i1 ? c0 + 1024 : i1;

@@ -40,6 +40,15 @@ typedef struct {
 /* Is t[i0..i1) a uniform grid?  *dt: its mean step.  1 or 0. */
 WHISKER_INTERNAL int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt);
 
+/* Is t[i0..i1) uniform with a margin that makes every stretch of it
+ * uniform (whisker_rd_uniform_grid_ says 1 for each, without looking)?
+ * Its samples within tol/8 of the straight line through its ends (tol =
+ * RD_UNIFORM_TOL steps), and the rounding of t0 + k dt within as much.
+ * A stretch's line through its own ends then lies within tol/8 of the
+ * whole's, so its samples, rounding included, within 5/8 tol of their
+ * own line: uniform.  1 or 0. */
+WHISKER_INTERNAL int whisker_rd_uniform_margin_(const double *t, size_t i0, size_t i1);
+
 /* F = 1/2 sum r^2, r = y - m, at parameters p.  g = dF/dp (may be NULL),
  * H = J^T J (may be NULL; full symmetric on return).  Uniform spans use
  * the recurrence, others exp/cos/sin per sample.  Returns HUGE_VAL on

@@ -186,6 +186,45 @@ int main(void)
 		ok(whisker_rd_uniform_grid_(t, 2501, n, &dt), "the stretch after it: uniform");
 		free(t);
 	}
+	/* a window uniform with the margin: every stretch of it uniform
+	 * (the fit then takes that without looking).  Grids jittered by
+	 * uniform noise of 0.05 .. 2 x tol/8 steps, with offsets up to 1e3 s,
+	 * and every stretch [a, b) of a seeded sample of 2000 checked */
+	{
+		size_t n = 3000;
+		double *t = malloc(n * sizeof *t), dt;
+		synth_rng g;
+		synth_seed(&g, 77);
+		int margins = 0, refused = 0, bad = 0, off_ok = 1;
+		const double jit[] = { 0.05, 0.5, 0.9, 1.5, 2 }, t0s[] = { 0, 0.125, 37.5, 1000 };
+		for (size_t a = 0; a < sizeof jit / sizeof *jit; a++)
+			for (size_t b = 0; b < sizeof t0s / sizeof *t0s; b++) {
+				double h = 1.0 / 20000;
+				for (size_t i = 0; i < n; i++)
+					t[i] = t0s[b] + (double)i * h +
+					       (2 * synth_uniform(&g) - 1) * jit[a] * RD_UNIFORM_TOL / 8 * h;
+				if (!whisker_rd_uniform_margin_(t, 0, n)) {
+					refused++;
+					continue;
+				}
+				margins++;
+				for (int k = 0; k < 2000; k++) {
+					size_t i0 = (size_t)(synth_uniform(&g) * (double)(n - 2));
+					size_t i1 = i0 + 2 + (size_t)(synth_uniform(&g) * (double)(n - i0 - 2));
+					bad += !whisker_rd_uniform_grid_(t, i0, i1, &dt);
+				}
+			}
+		/* an exact grid far from t = 0: the rounding of t0 + k dt (4 eps
+		 * 1e9 s against tol/8 of a 50 us step) leaves no margin */
+		for (size_t i = 0; i < n; i++)
+			t[i] = 1e9 + (double)i / 20000;
+		off_ok = !whisker_rd_uniform_margin_(t, 0, n);
+		ok(margins >= 8 && refused >= 4 && bad == 0,
+		   "uniform with the margin (%d grids, %d refused): every stretch uniform (%d not)",
+		   margins, refused, bad);
+		ok(off_ok, "t ~ 1e9 s at 20 kHz: the rounding of t0 + k dt leaves no margin");
+		free(t);
+	}
 	/* a jittered record takes the direct form, bit for bit */
 	{
 		synth_ringdown_p sp = { 5000, 5000, 0, 0.01, 64.82, 0.06222, 0.002, 0.001, 30, 0, 0.5, 3 };
