@@ -30,15 +30,17 @@ endif
 
 NLOPT_CFLAGS := $(shell pkg-config --cflags nlopt 2>/dev/null)
 NLOPT_LIBS   := $(shell pkg-config --libs nlopt 2>/dev/null || echo -lnlopt)
+FFTW_CFLAGS := $(shell pkg-config --cflags fftw3 2>/dev/null)
+FFTW_LIBS   := $(shell pkg-config --libs fftw3 2>/dev/null || echo -lfftw3)
 SUNDIALS_LIBS := -lsundials_cvode -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense
 
 CFLAGS  ?= $(OPT)
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -Wshadow -Wno-unused-parameter -fPIC $(SANFLAGS)
-CPPFLAGS += -Iinclude -Isrc/lib -I$(B)/gen $(NLOPT_CFLAGS) -DWHISKER_DATADIR='"$(PREFIX)/share/whisker"'
+CPPFLAGS += -Iinclude -Isrc/lib -I$(B)/gen $(NLOPT_CFLAGS) $(FFTW_CFLAGS) -DWHISKER_DATADIR='"$(PREFIX)/share/whisker"'
 LDFLAGS += $(SANFLAGS)
 # programs record only the shared libraries they use (SUNDIALS: whisker-sim)
 PROG_LDFLAGS := -Wl,--as-needed
-LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) $(SUNDIALS_LIBS) -lpthread -lm
+LIBS    := -lcsv -ludunits2 $(NLOPT_LIBS) $(FFTW_LIBS) $(SUNDIALS_LIBS) -lpthread -lm
 
 LIB_SRC := $(sort $(wildcard src/lib/*.c))
 LIB_OBJ := $(LIB_SRC:src/lib/%.c=$(B)/obj/lib/%.o)
@@ -146,7 +148,7 @@ lint:
 	mandoc -Tlint -W warning $(MANS)
 
 # Debian packages, installed only when missing (root or sudo).
-DEB_PKGS := build-essential pkg-config libnlopt-dev libsundials-dev libcsv-dev \
+DEB_PKGS := build-essential pkg-config libnlopt-dev libsundials-dev libfftw3-dev libcsv-dev \
 	libudunits2-dev mandoc parallel gnuplot-nox clang valgrind
 BENCH_PKGS := python3-numpy python3-scipy python3-pandas time
 deps:

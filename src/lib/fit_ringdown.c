@@ -21,8 +21,10 @@
 #include "rd_kernel.h"
 #include "warnings_internal.h"
 
+#include <fftw3.h>
 #include <math.h>
 #include <nlopt.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -377,36 +379,43 @@ static double noise_of(const double *y, size_t i0, size_t i1)
 	return select_kth(buf, k, k / 2) / (0.67449 * sqrt(6.0));
 }
 
-/* In-place radix-2 complex FFT, n a power of 2. */
-static void fft(double *re, double *im, size_t n)
+/* FFTW's plans, one per power-of-two length 2^k (made on first use and
+ * kept: making one computes its twiddle factors, which would cost more
+ * than the transform).  FFTW's planner is not thread-safe, the execution
+ * of a plan on new arrays is: plans are made under this lock. */
+#define RD_FFT_LOG2 17
+static pthread_mutex_t rd_fft_lock = PTHREAD_MUTEX_INITIALIZER;
+static fftw_plan rd_fft_plan[RD_FFT_LOG2 + 1];
+
+/* The power |X_k|^2, k = 0 .. n/2, of the DFT of the real x[0 .. n) (n a
+ * power of 2 up to 2^RD_FFT_LOG2; x from fftw_malloc, may be
+ * overwritten) into pw[0 .. n/2] (FFTW, real to complex).  -1 when out of
+ * memory. */
+static int power_spectrum(double *x, size_t n, double *pw)
 {
-	for (size_t i = 1, j = 0; i < n; i++) {
-		size_t bit = n >> 1;
-		for (; j & bit; bit >>= 1)
-			j ^= bit;
-		j ^= bit;
-		if (i < j) {
-			double t = re[i]; re[i] = re[j]; re[j] = t;
-			t = im[i]; im[i] = im[j]; im[j] = t;
-		}
+	int k = 0;
+	while (((size_t)1 << k) < n)
+		k++;
+	if (k > RD_FFT_LOG2 || ((size_t)1 << k) != n)
+		return -1;
+	fftw_complex *X = fftw_malloc(sizeof *X * (n / 2 + 1));
+	if (!X)
+		return -1;
+	pthread_mutex_lock(&rd_fft_lock);
+	if (!rd_fft_plan[k])
+		rd_fft_plan[k] = fftw_plan_dft_r2c_1d((int)n, x, X, FFTW_ESTIMATE | FFTW_DESTROY_INPUT);
+	fftw_plan pl = rd_fft_plan[k];
+	pthread_mutex_unlock(&rd_fft_lock);
+	if (!pl) {
+		fftw_free(X);
+		return -1;
 	}
-	for (size_t len = 2; len <= n; len <<= 1) {
-		double ang = -2 * M_PI / (double)len;
-		double wr = cos(ang), wi = sin(ang);
-		for (size_t i = 0; i < n; i += len) {
-			double cr = 1, ci = 0;
-			for (size_t j = 0; j < len / 2; j++) {
-				size_t u = i + j, v = i + j + len / 2;
-				double xr = re[v] * cr - im[v] * ci;
-				double xi = re[v] * ci + im[v] * cr;
-				re[v] = re[u] - xr; im[v] = im[u] - xi;
-				re[u] += xr; im[u] += xi;
-				double nr = cr * wr - ci * wi;
-				ci = cr * wi + ci * wr;
-				cr = nr;
-			}
-		}
-	}
+	/* the same alignment as the plan's arrays: both from fftw_malloc */
+	fftw_execute_dft_r2c(pl, x, X);
+	for (size_t j = 0; j <= n / 2; j++)
+		pw[j] = X[j][0] * X[j][0] + X[j][1] * X[j][1];
+	fftw_free(X);
+	return 0;
 }
 
 /* Angular frequency of the spectrum peak of the first m samples of the
@@ -427,9 +436,9 @@ static double spectrum_window(const rd_prob *P, double base, size_t m, double *s
 	size_t nfft = 1;
 	while (nfft < 2 * nb)
 		nfft <<= 1;
-	double *re = calloc(nfft, sizeof *re), *im = calloc(nfft, sizeof *im);
-	if (!re || !im) {
-		free(re); free(im);
+	double *re = fftw_malloc(nfft * sizeof *re), *pw = malloc((nfft / 2 + 1) * sizeof *pw);
+	if (!re || !pw) {
+		fftw_free(re); free(pw);
 		*st = WHISKER_ENOMEM;
 		return 0;
 	}
@@ -464,21 +473,24 @@ static double spectrum_window(const rd_prob *P, double base, size_t m, double *s
 	double ic = (sy - sl * sx) / (double)nb;
 	for (size_t k = 0; k < nb; k++)
 		re[k] -= ic + sl * (double)k;
-	fft(re, im, nfft);
+	memset(re + nb, 0, (nfft - nb) * sizeof *re);
+	int fail = power_spectrum(re, nfft, pw);
+	fftw_free(re);
+	if (fail) {
+		free(pw);
+		*st = WHISKER_ENOMEM;
+		return 0;
+	}
 	size_t kb = 0;
 	double best = -1;
-	for (size_t k = 1; k < nfft / 2; k++) {
-		double p = re[k] * re[k] + im[k] * im[k];
-		if (p > best) {
-			best = p;
+	for (size_t k = 1; k < nfft / 2; k++)
+		if (pw[k] > best) {
+			best = pw[k];
 			kb = k;
 		}
-	}
 	double kk = (double)kb;
 	if (kb >= 1 && kb + 1 < nfft / 2) {
-		double a = sqrt(re[kb - 1] * re[kb - 1] + im[kb - 1] * im[kb - 1]);
-		double b = sqrt(best);
-		double c = sqrt(re[kb + 1] * re[kb + 1] + im[kb + 1] * im[kb + 1]);
+		double a = sqrt(pw[kb - 1]), b = sqrt(best), c = sqrt(pw[kb + 1]);
 		double dd = a - 2 * b + c;
 		if (dd < 0)
 			kk += 0.5 * (a - c) / dd;
@@ -488,12 +500,9 @@ static double spectrum_window(const rd_prob *P, double base, size_t m, double *s
 	 * probability e^(-q ln 2), in one of the nk bins with about nk times
 	 * that; *score = -ln of that (~0 for a window of noise) */
 	size_t nk = nfft / 2 - 1;
-	for (size_t k = 1; k < nfft / 2; k++)
-		im[k - 1] = re[k] * re[k] + im[k] * im[k];
-	double med = select_kth(im, nk, nk / 2);
+	double med = select_kth(pw + 1, nk, nk / 2);
 	*score = med > 0 ? M_LN2 * best / med - log((double)nk) : HUGE_VAL;
-	free(re);
-	free(im);
+	free(pw);
 	*st = WHISKER_OK;
 	if (kb < 2)
 		return 0;

@@ -23,7 +23,7 @@ for page in man/*.[137]; do
 		# builds them against the installed library through pkg-config)
 		if grep -q '#include' "$T/cmd"; then
 			cp "$T/cmd" "$T/ex.c"
-			cc $SAN -I"$WHISKER_TOP/include" "$T/ex.c" -o "$T/ex.out" "$WHISKER_BIN/../libwhisker.a" -lcsv -ludunits2 -lnlopt \
+			cc $SAN -I"$WHISKER_TOP/include" "$T/ex.c" -o "$T/ex.out" "$WHISKER_BIN/../libwhisker.a" -lcsv -ludunits2 -lnlopt -lfftw3 \
 				-lsundials_cvode -lsundials_nvecserial -lsundials_sunmatrixdense -lsundials_sunlinsoldense -lm -lpthread 2>"$T/err" && "$T/ex.out" >"$T/out" 2>>"$T/err"
 			ok $? "$page example $i (C program) compiles and runs"
 			continue
