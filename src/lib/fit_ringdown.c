@@ -687,6 +687,8 @@ double whisker_rd_eval(const whisker_rd_fit *r, double t)
 	return osc + r->offset + r->drift * tau;
 }
 
+static int rd_warm_refit(rd_prob *P, double *p, double *H, double *F);
+
 /* Fit with model (oscillating or exponential) from p; fills H, F. */
 static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
                                 double *H, double *F, whisker_rd_fit *r,
@@ -705,7 +707,23 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 		st = rd_refine(&S, p, o, NULL, H, F, &code, &rounds, err);
 		if (st)
 			return st;
+		/* the full data from there by Gauss-Newton steps (2 or 3 passes:
+		 * the subsample's optimum lies within a few of the full data's
+		 * standard errors), to the same Newton decrement as rd_refine
+		 * ends at; else rd_refine from the subsample's scaled matrix */
+		double pw[FIT_MAXP], Hw[FIT_MAXP * FIT_MAXP], Fw;
+		memcpy(pw, p, sizeof pw);
+		int warm = rd_warm_refit(P, pw, Hw, &Fw);
 		P->nevals += S.nevals;
+		if (!warm) {
+			memcpy(p, pw, sizeof pw);
+			memcpy(H, Hw, sizeof Hw);
+			*F = Fw;
+			r->nlopt_code = code;
+			r->nevals = P->nevals;
+			r->rounds = rounds;
+			return WHISKER_OK;
+		}
 		double Hs[FIT_MAXP * FIT_MAXP], sc = (double)count_obs(P) / (double)S.nobs;
 		for (int j = 0; j < P->np * P->np; j++)
 			Hs[j] = H[j] * sc;
@@ -2352,8 +2370,16 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 		memcpy(p0, C->p, sizeof p0);
 		memcpy(H0, C->H, sizeof H0);
 		rd_set_start(C, k);
-		st = rd_linear(P, C->p) == HUGE_VAL ? WHISKER_ENOSOLUTION :
-		     fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		/* from the fit before, moved to the new origin (a few Gauss-
+		 * Newton passes), else from its sigma and wd alone */
+		rd_shift_origin(P, C->p, P->t0 - P0.t0);
+		if (!rd_warm_refit(P, C->p, C->H, &C->F))
+			st = WHISKER_OK;
+		else {
+			memcpy(C->p, p0, sizeof p0);
+			st = rd_linear(P, C->p) == HUGE_VAL ? WHISKER_ENOSOLUTION :
+			     fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
+		}
 		if (st == WHISKER_OK && C->clip && rd_censor(C))
 			st = fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
 		if (st == WHISKER_ENOMEM || st == WHISKER_EINTERNAL)
