@@ -27,14 +27,10 @@
 #include <math.h>
 #include <string.h>
 
-int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
+/* Is every t[i], i0 <= i < i1, within tol of t[i0] + (i - i0) h?  In
+ * chunks, branch-free inside; kd = i - i0 exactly. */
+static int grid_within(const double *t, size_t i0, size_t i1, double h, double tol)
 {
-	size_t m = i1 - i0;
-	double h = m > 1 ? (t[i1 - 1] - t[i0]) / (double)(m - 1) : 0;
-	double tol = RD_UNIFORM_TOL * h;
-
-	*dt = h;
-	/* in chunks, branch-free inside; kd = i - i0 exactly */
 	double kd = 0, t0 = t[i0];
 	for (size_t c0 = i0; c0 < i1; c0 += 1024) {
 		size_t c1 = c0 + 1024 < i1 ? c0 + 1024 : i1;
@@ -47,6 +43,15 @@ int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
 	return 1;
 }
 
+int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
+{
+	size_t m = i1 - i0;
+	double h = m > 1 ? (t[i1 - 1] - t[i0]) / (double)(m - 1) : 0;
+
+	*dt = h;
+	return grid_within(t, i0, i1, h, RD_UNIFORM_TOL * h);
+}
+
 int whisker_rd_uniform_margin_(const double *t, size_t i0, size_t i1)
 {
 	size_t m = i1 - i0;
@@ -56,16 +61,7 @@ int whisker_rd_uniform_margin_(const double *t, size_t i0, size_t i1)
 	/* the check's own rounding: t0 + k dt to a few ulps of the largest |t| */
 	if (!(4 * DBL_EPSILON * fmax(fabs(t[i0]), fabs(t[i1 - 1])) <= tol))
 		return 0;
-	double kd = 0, t0 = t[i0];
-	for (size_t c0 = i0; c0 < i1; c0 += 1024) {
-		size_t c1 = c0 + 1024 < i1 ? c0 + 1024 : i1;
-		int bad = 0;
-		for (size_t i = c0; i < c1; i++, kd++)
-			bad |= fabs(t[i] - (t0 + kd * h)) > tol;
-		if (bad)
-			return 0;
-	}
-	return 1;
+	return grid_within(t, i0, i1, h, tol);
 }
 
 /* ------------------------------------------------------------------ */
