@@ -1149,8 +1149,31 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 			d[nd++] = L[j].dwell;
 		qsort(d, nd, sizeof *d, cmp_double);
 		double med = nd % 2 ? d[nd / 2] : 0.5 * (d[nd / 2 - 1] + d[nd / 2]);
-		if (L[k].dwell > RD_LOBE_LONG * med)
-			pick = k;
+		if (!(L[k].dwell > RD_LOBE_LONG * med))
+			continue;
+		/* one later lobe is a weak reference, its dwell as noisy as the
+		 * lobe's own: the first lobe of a free decay at a poor SNR, with
+		 * a single big lobe after it, looked held (a 20 Hz, zeta 0.3
+		 * tap at 15 dB in a 10 s log: dwell 18 ms against 8 ms; the
+		 * fit then started a lobe late and was refused).  Where the
+		 * spectrum after the lobe has a significant peak, a held lobe
+		 * must also outlast a free lobe of that period (a sine's lobe
+		 * stays above half its peak for a third of a period) */
+		if (nd == 1 && !C->seed && L[k].last_hi + RD_SPEC_MIN < w1) {
+			whisker_status st2 = WHISKER_OK;
+			size_t hw2;
+			double sig2, w2 = rd_lobe_spectrum(C, L[k].last_hi, &sig2, &hw2, &st2);
+			if (st2 == WHISKER_ENOMEM) {
+				free(L);
+				free(ys);
+				*nomem = 1;
+				return res;
+			}
+			if (!st2 && w2 > 0 && sig2 >= RD_SPEC_GAIN &&
+			    !(L[k].dwell > RD_LOBE_LONG * (2 * M_PI / w2) / 3))
+				continue;
+		}
+		pick = k;
 	}
 	/* or a big lobe that outgrows the free (not long) lobe before it: a
 	 * free decay cannot gain energy, so a contact came in between */

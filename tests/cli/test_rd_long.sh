@@ -4,6 +4,7 @@
 # zeta 0.3 decay over in 0.1 s, at 15 dB.  Both fit, within their errors
 # (they were refused, "no identifiable ring-down": the baseline's noise
 # drowned the decay's spectral peak); the window still runs to the end.
+# A tap in the middle of a long log, whose first lobe looked held.
 # A fit that does not converge says how to set the free decay by hand.
 . "$WHISKER_TOP/tests/cli/lib.sh"
 F="$WHISKER_BIN/whisker-fit"
@@ -25,6 +26,22 @@ for n in 20000 200000; do
 	ok $? "  fd $fd +- $ufd (truth $fd0)"
 	is_eq "$(csv_get o.csv t_to)" "$(awk -v n=$n 'BEGIN { printf "%.10g", (n - 1) / 2000 }')" "  the window runs to the record's end"
 done
+
+# a tap 2 s into a 10 s log, at 15 dB (seed 8): only the decay's first
+# two lobes stand above the noise, and the first, 18 ms above half its
+# peak against the second's 8 ms, was taken for a held lobe; the fit
+# started a lobe late and was refused ("no ring-down peak stands above
+# the noise").  A held lobe must also outlast a free lobe of the period
+# the spectrum after it shows (a third of it)
+"$G" impulse fs=2000 n=20000 fn=20 zeta=0.3 snr=15 t_pre=2 seed=8 >m.csv
+"$F" impulse --warnings none m.csv >o.csv
+ok $? "a tap 2 s into a 10 s log, a single big lobe after the first: fits"
+sg=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
+within_u "$sg" "$us" "$sg0" 3.29
+ok $? "  sigma $sg +- $us (truth $sg0)"
+tr=$(csv_get o.csv t_release)
+awk -v t="$tr" 'BEGIN { exit !(t >= 1.995 && t <= 2.01) }'
+ok $? "  t_release $tr at the kick (2 s)"
 
 # a fit that does not converge (a 75 ms log at 2 kHz of a 70 Hz, zeta 0.5
 # kick at 10 dB, seed 22) says how to set the free decay by hand; with
