@@ -920,8 +920,6 @@ typedef struct {
 #define RD_LOBE_START 0.7 /* the fit starts after the lobe's last sample   */
                           /* above 0.7 x its level (past the release)      */
 
-static int cmp_double(const void *a, const void *b);
-
 static void lobe_stats(const double *y, const double *t, double b0, double b1,
                        const unsigned char *clip, rd_lobe *L)
 {
@@ -1133,10 +1131,8 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 		for (size_t k = 0; k < ns; k++)
 			if (L[k].peak >= RD_LOBE_BIG * big)
 				d[nb++] = L[k].dwell;
-		if (nb) {
-			qsort(d, nb, sizeof *d, cmp_double);
-			ref = nb % 2 ? d[nb / 2] : 0.5 * (d[nb / 2 - 1] + d[nb / 2]);
-		}
+		if (nb)
+			ref = median_in(d, nb);
 		free(d);
 	}
 	size_t pick = (size_t)-1;
@@ -1147,8 +1143,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 		size_t nd = 0;
 		for (size_t j = k + 1; j < ns && nd < RD_LOBE_LATER; j++)
 			d[nd++] = L[j].dwell;
-		qsort(d, nd, sizeof *d, cmp_double);
-		double med = nd % 2 ? d[nd / 2] : 0.5 * (d[nd / 2 - 1] + d[nd / 2]);
+		double med = median_in(d, nd);
 		if (!(L[k].dwell > RD_LOBE_LONG * med))
 			continue;
 		/* one later lobe is a weak reference, its dwell as noisy as the
@@ -1283,7 +1278,7 @@ static void rd_set_start(rd_fit *C, size_t i0)
 	if (!C->wgrid)
 		C->wgrid = whisker_rd_uniform_margin_(t, C->w0, C->w1) ? 1 : -1;
 	if (C->wgrid > 0 && i0 >= C->w0 && P->i1 <= C->w1 && P->i1 > i0 + 1) {
-		P->dt = (t[P->i1 - 1] - t[i0]) / (double)(P->i1 - i0 - 1);
+		P->dt = whisker_rd_grid_step_(t, i0, P->i1);
 		P->uniform = 1;
 	} else {
 		P->uniform = whisker_rd_uniform_grid_(t, P->i0, P->i1, &P->dt);
@@ -2796,8 +2791,6 @@ static void rd_boot_noise(whisker_rng *g, const double *mod, size_t m, double s,
 		e = rho * e + sa * whisker_rng_normal(g);
 	}
 }
-
-static int cmp_double(const void *a, const void *b);
 
 /* The bootstrap-t's verdict: z[0 .. n) the |sigma* - sigma| / u* of the
  * replicates, z[stride ..) those of wd (sorted here); k = the 95th

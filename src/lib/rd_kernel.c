@@ -45,8 +45,7 @@ static int grid_within(const double *t, size_t i0, size_t i1, double h, double t
 
 int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
 {
-	size_t m = i1 - i0;
-	double h = m > 1 ? (t[i1 - 1] - t[i0]) / (double)(m - 1) : 0;
+	double h = i1 - i0 > 1 ? whisker_rd_grid_step_(t, i0, i1) : 0;
 
 	*dt = h;
 	return grid_within(t, i0, i1, h, RD_UNIFORM_TOL * h);
@@ -54,10 +53,9 @@ int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt)
 
 int whisker_rd_uniform_margin_(const double *t, size_t i0, size_t i1)
 {
-	size_t m = i1 - i0;
-	if (m < 2)
+	if (i1 - i0 < 2)
 		return 0;
-	double h = (t[i1 - 1] - t[i0]) / (double)(m - 1), tol = RD_UNIFORM_TOL / 8 * h;
+	double h = whisker_rd_grid_step_(t, i0, i1), tol = RD_UNIFORM_TOL / 8 * h;
 	/* the check's own rounding: t0 + k dt to a few ulps of the largest |t| */
 	if (!(4 * DBL_EPSILON * fmax(fabs(t[i0]), fabs(t[i1 - 1])) <= tol))
 		return 0;

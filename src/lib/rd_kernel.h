@@ -37,6 +37,12 @@ typedef struct {
 	int np;                    /* number of parameters               */
 } rd_span;
 
+/* The mean step of t[i0..i1) (i1 > i0 + 1): from its ends. */
+static inline double whisker_rd_grid_step_(const double *t, size_t i0, size_t i1)
+{
+	return (t[i1 - 1] - t[i0]) / (double)(i1 - i0 - 1);
+}
+
 /* Is t[i0..i1) a uniform grid?  *dt: its mean step.  1 or 0. */
 WHISKER_INTERNAL int whisker_rd_uniform_grid_(const double *t, size_t i0, size_t i1, double *dt);
 

@@ -57,6 +57,23 @@ within_u() {
 	awk -v g="$1" -v u="$2" -v w="$3" -v k="$4" 'BEGIN { if (g == "" || u == "" || w == "") exit 1; d = g - w; if (d < 0) d = -d; exit !(d <= k * u) }'
 }
 
+# gen_truth FILE KEY: a number from the "# truth:" lines of a whisker-gen log
+# ("KEY = X", or "KEY = X s" ending a line)
+gen_truth() {
+	sed -n 's/^# truth: .*[ (]'"$2"' = \([-0-9.e+]*\).*/\1/p;s/^# truth: .*'"$2"' = \([-0-9.e+]*\) s$/\1/p' "$1" | head -1
+}
+
+# ok_fit_within CSV SIGMA FD K LABEL: two checks, the sigma and the fd of
+# a whisker-fit impulse CSV each within K of their u of the truths
+ok_fit_within() {
+	_s=$(csv_get "$1" sigma); _us=$(csv_get "$1" u_sigma)
+	_f=$(csv_get "$1" fd); _uf=$(csv_get "$1" u_fd)
+	within_u "$_s" "$_us" "$2" "$4"
+	ok $? "${5}sigma $_s +- $_us (truth $2)"
+	within_u "$_f" "$_uf" "$3" "$4"
+	ok $? "${5}fd $_f +- $_uf (truth $3)"
+}
+
 # csv_get FILE COLUMN [ROW]: the cell of a CSV with a header (row 1 = first data row)
 csv_get() {
 	awk -F, -v c="$2" -v r="${3:-1}" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == c) k = i; next }

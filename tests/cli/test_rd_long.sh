@@ -18,12 +18,7 @@ for n in 20000 200000; do
 	"$G" impulse fs=2000 n=$n fn=20 zeta=0.3 snr=15 t_pre=0.1 seed=1 >l.csv
 	"$F" impulse --warnings none l.csv >o.csv
 	ok $? "$n-sample log of a 0.1 s ring-down: fits"
-	sg=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
-	fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
-	within_u "$sg" "$us" "$sg0" 3.29
-	ok $? "  sigma $sg +- $us (truth $sg0)"
-	within_u "$fd" "$ufd" "$fd0" 3.29
-	ok $? "  fd $fd +- $ufd (truth $fd0)"
+	ok_fit_within o.csv "$sg0" "$fd0" 3.29 "  "
 	is_eq "$(csv_get o.csv t_to)" "$(awk -v n=$n 'BEGIN { printf "%.10g", (n - 1) / 2000 }')" "  the window runs to the record's end"
 done
 

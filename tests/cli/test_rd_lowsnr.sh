@@ -16,20 +16,11 @@ cd "$T" || exit 1
 expect_fail 1 "ring-down" "three contacts at 10 dB: refused" -- "$F" impulse c.csv
 expect_fail 1 "ring-down" "three contacts at 10 dB: refused under --strict" -- "$F" impulse --strict c.csv
 
-# truth FILE KEY: a number from the generator's "# truth:" lines
-truth() {
-	sed -n 's/^# truth: .*[ (]'"$2"' = \([-0-9.e+]*\).*/\1/p' "$1" | head -1
-}
 for s in 1 2 3; do
 	"$G" protocol fs=1000 n=3000 snr=10 clip=0.8 t_hold=0.1 seed=$s >p.csv
 	"$F" impulse p.csv >o.csv 2>/dev/null
 	ok $? "clipped hold at 10 dB, seed $s: fits"
-	sg=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
-	fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
-	within_u "$sg" "$us" "$(truth p.csv sigma)" 4
-	ok $? "clipped hold at 10 dB, seed $s: sigma $sg +- $us (truth $(truth p.csv sigma))"
-	within_u "$fd" "$ufd" "$(truth p.csv fd)" 4
-	ok $? "clipped hold at 10 dB, seed $s: fd $fd +- $ufd (truth $(truth p.csv fd))"
+	ok_fit_within o.csv "$(gen_truth p.csv sigma)" "$(gen_truth p.csv fd)" 4 "clipped hold at 10 dB, seed $s: "
 done
 
 # two 0.1 s holds 0.3 s apart at 12 dB (2 kHz, 20 Hz, zeta 0.3), 1 and 2 s
@@ -48,9 +39,9 @@ for n in 2000 4000; do
 		sg=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
 		fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
 		awk -v f="$(csv_get o.csv t_from)" 'BEGIN { exit !(f < 0.64 - 0.0005) }' && early=$((early + 1))
-		{ within_u "$sg" "$us" "$(truth h.csv sigma)" 4 && within_u "$fd" "$ufd" "$(truth h.csv fd)" 4; } ||
+		{ within_u "$sg" "$us" "$(gen_truth h.csv sigma)" 4 && within_u "$fd" "$ufd" "$(gen_truth h.csv fd)" 4; } ||
 			off=$((off + 1))
-		within_u "$sg" "$us" "$(truth h.csv sigma)" 1.96 && within_u "$fd" "$ufd" "$(truth h.csv fd)" 1.96 &&
+		within_u "$sg" "$us" "$(gen_truth h.csv sigma)" 1.96 && within_u "$fd" "$ufd" "$(gen_truth h.csv fd)" 1.96 &&
 			both=$((both + 1))
 	done
 done

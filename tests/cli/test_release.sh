@@ -8,11 +8,6 @@ F="$WHISKER_BIN/whisker-fit"
 G="$WHISKER_BIN/whisker-gen"
 cd "$T" || exit 1
 
-# truth FILE KEY: a number from the generator's "# truth:" lines
-truth() {
-	sed -n 's/^# truth: .*[ (]'"$2"' = \([-0-9.e+]*\).*/\1/p;s/^# truth: .*'"$2"' = \([-0-9.e+]*\) s$/\1/p' "$1" | head -1
-}
-
 i=0
 for unit in rad deg mm V mV; do
 	for proto in "t_hold=0.4" "t_hold=0 moving=1" "contacts=3 t_hold=0.1 clip=0.9 n=25000"; do
@@ -21,12 +16,7 @@ for unit in rad deg mm V mV; do
 			$proto unit=$unit seed=$i >p.csv
 		"$F" impulse p.csv >o.csv 2>/dev/null
 		ok $? "$unit, $proto: fits"
-		s=$(csv_get o.csv sigma); us=$(csv_get o.csv u_sigma)
-		fd=$(csv_get o.csv fd); ufd=$(csv_get o.csv u_fd)
-		within_u "$s" "$us" "$(truth p.csv sigma)" 4
-		ok $? "$unit, $proto: sigma $s +- $us (truth $(truth p.csv sigma))"
-		within_u "$fd" "$ufd" "$(truth p.csv fd)" 4
-		ok $? "$unit, $proto: fd $fd +- $ufd (truth $(truth p.csv fd))"
+		ok_fit_within o.csv "$(gen_truth p.csv sigma)" "$(gen_truth p.csv fd)" 4 "$unit, $proto: "
 		rel=$(sed -n 's/.*released at t = \([0-9.e+-]*\) s$/\1/p' p.csv)
 		awk -v a="$(csv_get o.csv t_from)" -v r="$rel" 'BEGIN { d = a - r; exit !(d > -0.004 && d < 0.03) }'
 		ok $? "$unit, $proto: window from $(csv_get o.csv t_from) s, released at $rel s"
