@@ -1529,6 +1529,8 @@ static whisker_status rd_trim_start(rd_fit *C, whisker_error *err)
 #define RD_LATER_CHI2 20    /* a later start moves (sigma, wd) by chi^2 > 20 */
 #define RD_LATER_CHI2_EXP 16 /* (sigma alone, exponential: > 16)             */
 #define RD_LATER_AMP 2      /* later starts while the model stays > 2 noise sd */
+#define RD_LATER_AMP_GOOD 20 /* (at a good SNR: > 20, where the linearised  */
+                             /* errors of a later start hold)                */
 #define RD_LATER_MOVES 3    /* moves to a later start before refusing        */
 #define RD_SPLIT_CHI2 6     /* split test: beyond 6 np residual variances    */
 #define RD_SPLIT_ZETA 0.1   /* ... where zeta <= 0.1 (heavier damping: the   */
@@ -1670,9 +1672,18 @@ static int rd_refit_at(const rd_fit *C, size_t s, size_t i1, rd_fit *D)
  * tail [s, i1) fitted apart must not explain the data markedly better
  * than the one decay does (split test: the drop of the residual sum of
  * squares in residual variances of the split fits, chi^2 with np degrees
- * of freedom for one free decay).  Returns the chi^2 of the worst later
- * start (*at: its sample; 0 and *at = 0 when none applies), *split the
- * largest split statistic (*at_split its start). */
+ * of freedom for one free decay).  At a good SNR (where the lobes and the
+ * release scan see most contacts) the test is of wd alone: a contact on
+ * a whisker still ringing (a second tap) leaves a window whose wd moves
+ * at later starts, while an amplitude-dependent damping moves only sigma
+ * (W10); the variance is scaled for correlated residuals as in
+ * rd_covariance (slow wobble, filtered noise), later starts go only as
+ * far as the model stays RD_LATER_AMP_GOOD noise sd high, and there is
+ * no split test (any model imperfection explains more fitted apart).
+ * Returns the chi^2 of the worst later start (*at: its sample; 0 and *at
+ * = 0 when none applies), *split the largest split statistic (*at_split
+ * its start). */
+static double rd_resid_rho(const rd_fit *C);
 static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_split)
 {
 	const rd_prob *P = &C->P;
@@ -1684,14 +1695,26 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 	*split = 0;
 	if (rd_cov_sw(C, V0))
 		return 0;
-	int split_ok = !expo && p[PS] <= RD_SPLIT_ZETA * hypot(p[PS], p[PW]);
+	int good = !rd_poor_snr(C);
+	int split_ok = !good && !expo && p[PS] <= RD_SPLIT_ZETA * hypot(p[PS], p[PW]);
 	double rate = expo ? p[ES] : p[PS];
 	double A = expo ? fabs(p[EA]) : hypot(p[PA], p[PB]);
 	double unit = expo ? 1 / p[ES] : 2 * M_PI / fabs(p[PW]);
 	double tend = t[P->i1 - 1];
 	whisker_rd_fit rsave = *C->r;
+	double gc = 1;
+	if (good) {
+		double rho = rd_resid_rho(C);
+		if (rho > 0) {
+			double cw = cos(p[PW] * P->dt);
+			double g = (1 - rho * rho) / (1 - 2 * rho * cw + rho * rho);
+			if (g > 1)
+				gc = g;
+		}
+	}
+	double amp = good ? RD_LATER_AMP_GOOD : RD_LATER_AMP;
 	for (double c = 0.5 * unit; P->t0 + c < tend; c *= 2) {
-		if (A * exp(-rate * c) < RD_LATER_AMP * C->noise_w)
+		if (A * exp(-rate * c) < amp * C->noise_w)
 			break;
 		size_t s = lower_index(t, C->n, P->t0 + c);
 		if (s + 3 * RD_MIN_SAMPLES > P->i1)
@@ -1709,7 +1732,7 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 		if (!(a > 0 && d > 0 && a * d - b * b > 0)) {
 			a = V1[0]; b = V1[1]; d = V1[2];
 		}
-		double chi2 = expo ? ds * ds / a :
+		double chi2 = good ? dw * dw / d / gc : expo ? ds * ds / a :
 		              (d * ds * ds - 2 * b * ds * dw + a * dw * dw) / (a * d - b * b);
 		if (chi2 > worst) {
 			worst = chi2;
@@ -1745,13 +1768,22 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 	return worst;
 }
 
+/* Where rd_later_chi2 applies: a poor SNR, or an oscillating fit sampled
+ * at 20 fd or more (below, the whole fit's replicates carry the start
+ * choice, rd_bootstrap_full). */
+static int rd_later_applies(const rd_fit *C)
+{
+	return rd_poor_snr(C) ||
+	       (!C->P.expo && 2 * M_PI / C->P.dt >= RD_FS_FD * fabs(C->p[PW]));
+}
+
 /* A fit that its own later samples contradict is not one free decay:
  * start at the later start that disagrees most (extending back to the
  * release again), up to RD_LATER_MOVES times; refuse when the
  * contradiction stays. */
 static whisker_status rd_later_check(rd_fit *C, whisker_error *err)
 {
-	for (int a = 0; rd_poor_snr(C); a++) {
+	for (int a = 0; rd_later_applies(C); a++) {
 		size_t at, at_split;
 		double lim = C->P.expo ? RD_LATER_CHI2_EXP : RD_LATER_CHI2, split;
 		double chi2 = rd_later_chi2(C, &at, &split, &at_split);
@@ -1767,8 +1799,11 @@ static whisker_status rd_later_check(rd_fit *C, whisker_error *err)
 			                    C->t[C->P.i0], C->t[at], split);
 		if (a == RD_LATER_MOVES)
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-			                    "no trustworthy ring-down: the decay fitted from t = %g s is contradicted by its own later samples from t = %g s (chi^2 %.3g of sigma%s): the record holds more than one free decay (a contact, a push) that cannot be told apart at this noise",
-			                    C->t[C->P.i0], C->t[at], chi2, C->P.expo ? "" : " and wd");
+			                    "no trustworthy ring-down: the decay fitted from t = %g s is contradicted by its own later samples from t = %g s (chi^2 %.3g of %s): the record holds more than one free decay (a contact, a push) that %s",
+			                    C->t[C->P.i0], C->t[at], chi2,
+			                    !rd_poor_snr(C) ? "wd" : C->P.expo ? "sigma" : "sigma and wd",
+			                    !rd_poor_snr(C) ? "the fit cannot tell apart (give --from after the last contact)" :
+			                    "cannot be told apart at this noise");
 		rd_fit D;
 		whisker_rd_fit rsave = *C->r;
 		whisker_error e2;
@@ -1963,7 +1998,7 @@ static double rd_run_score(const rd_fit *C, size_t *at, size_t *len)
 }
 
 #define RD_EXP_REL 0.1   /* exponential only when it fixes sigma to 10 % */
-#define RD_POOR_REL 0.5  /* at a poor SNR, sigma to 50 % at least        */
+#define RD_POOR_REL 0.5  /* sigma to 50 % at least                       */
 
 static double rd_se(const rd_fit *C, int j);
 
@@ -2391,9 +2426,10 @@ static whisker_status rd_extend(rd_fit *C, whisker_error *err)
 		/* from the fit before, moved to the new origin (a few Gauss-
 		 * Newton passes), else from its sigma and wd alone */
 		rd_shift_origin(P, C->p, P->t0 - P0.t0);
-		if (!rd_warm_refit(P, C->p, C->H, &C->F))
+		if (!rd_warm_refit(P, C->p, C->H, &C->F)) {
+			C->r->nevals = P->nevals;
 			st = WHISKER_OK;
-		else {
+		} else {
 			memcpy(C->p, p0, sizeof p0);
 			st = rd_linear(P, C->p) == HUGE_VAL ? WHISKER_ENOSOLUTION :
 			     fit_stage(P, C->p, C->o, C->H, &C->F, C->r, err);
@@ -3293,14 +3329,17 @@ static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
 	memcpy(lin, C->cov, FIT_MAXP * FIT_MAXP * sizeof *lin);
 	if (!st)
 		rd_start_spread(C);
-	/* at a poor SNR a sigma known to no better than half its value is
-	 * a fit that locked onto what it could (a contact's edge, a slow
-	 * wobble), and its wd is no better */
-	if (!st && C->oscillating && !isfinite(o_in->t_from) && rd_poor_snr(C) &&
+	/* a sigma known to no better than half its value is a fit that
+	 * locked onto what it could (a contact's edge, a slow wobble, a
+	 * window that starts inside a hold, narrow-band noise with no
+	 * decay in it), and its wd is no better */
+	if (!st && C->oscillating && !isfinite(o_in->t_from) &&
 	    !(sqrt(C->cov[PS * C->P.np + PS]) <= RD_POOR_REL * C->p[PS]))
 		st = whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                  "no identifiable ring-down: at this noise the decay is not determined (sigma = %.4g +- %.2g 1/s)",
-		                  C->p[PS], sqrt(C->cov[PS * C->P.np + PS]));
+		                  "no identifiable ring-down: the decay is not determined (sigma = %.4g +- %.2g 1/s)%s",
+		                  C->p[PS], sqrt(C->cov[PS * C->P.np + PS]),
+		                  rd_poor_snr(C) ? " at this noise" :
+		                  ": the window holds too little of one free decay to fix its rate (it ends within a decay time, starts inside a hold, or holds no decay; --from sets the start)");
 	return st;
 }
 

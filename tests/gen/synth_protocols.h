@@ -14,7 +14,11 @@
  *    with v0 = 0; or (moving) lets go at the end of the ramp with the
  *    ramp's speed.  The last contact has H = hold; earlier ones have
  *    H = prev * hold, alternating in sign.  Contact k + 1 starts gap
- *    seconds after release k.
+ *    seconds after release k.  With kick, the last contact is a tap
+ *    instead: at its start the velocity jumps by hold wn (alone, a ring
+ *    of amplitude about hold) on the whisker as it moves (still ringing
+ *    from the contact before when gap is short against the decay), and
+ *    the free decay starts there.
  * The record before the first contact is the baseline.  Noise is Gaussian
  * with standard deviation (|hold|/sqrt 2)/10^(snr/20).  clip > 0
  * saturates the signal at offset +- clip |hold| (a sensor's range).  The
@@ -42,6 +46,7 @@ typedef struct {
 	int moving;       /* 1: let go at the end of the ramp, moving        */
 	double scale;     /* multiplier of the written signal                */
 	uint64_t seed;
+	int kick;         /* 1: the last contact is a tap (no ramp or hold)  */
 } synth_protocol_p;
 
 typedef struct {
@@ -81,11 +86,17 @@ synth_protocol(const synth_protocol_p *p, double *t, double *y)
 		double sign = ((nc - 1 - k) % 2) ? -1 : 1;
 		H[k] = last ? p->hold : sign * p->prev * p->hold;
 		tc[k] = k ? tl[k - 1] + p->gap : p->t_start;
-		if (isfinite(tlast)) {
-			double v;
-			synth_free(sg, wd, xl, vl, tc[k] - tlast, &xs[k], &v);
-		} else {
+		double vs = 0;
+		if (isfinite(tlast))
+			synth_free(sg, wd, xl, vl, tc[k] - tlast, &xs[k], &vs);
+		else
 			xs[k] = 0;
+		if (last && p->kick) {
+			tr_[k] = tl[k] = tc[k];
+			xr[k] = xs[k];
+			vr[k] = vs + p->hold * wn;
+			xl = xr[k]; vl = vr[k]; tlast = tl[k];
+			continue;
 		}
 		tr_[k] = tc[k] + p->t_ramp;
 		tl[k] = p->moving ? tr_[k] : tr_[k] + p->t_hold;

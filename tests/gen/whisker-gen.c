@@ -13,7 +13,7 @@
  * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter seed
  * scale keys:   K T0 hyst arm theta_max npts quant_g noise_g seed
  * protocol keys (synth_protocols.h): fs n fn zeta offset drift snr clip
- *   contacts t_start t_ramp t_hold hold prev gap moving seed, and
+ *   contacts t_start t_ramp t_hold hold prev gap moving kick seed, and
  *   unit=rad|deg|mm|V|mV (theta[rad], theta[deg], x[mm] of a 18 mm lever,
  *   v[V] or v[mV] of a 10 V/rad sensor)
  * bench keys:   C ell v0 quad hyst theta_max npts nsweeps noise seed
@@ -63,7 +63,7 @@ static int protocol(int argc, char **argv)
 	};
 	double fs = 5000, n = 10000, fn = 18, zeta = 0.02, off = 0, drift = 0, snr = 40, clip = 0,
 	       nc = 1, t_start = 0.1, t_ramp = 0.3, t_hold = 0.4, hold = 0.05, prev = 1.5, gap = 0.5,
-	       moving = 0, seed = 1;
+	       moving = 0, kick = 0, seed = 1;
 	int u = 0;
 	for (int i = 2; i < argc; i++) {
 		if (!strncmp(argv[i], "unit=", 5)) {
@@ -84,21 +84,26 @@ static int protocol(int argc, char **argv)
 		      set(argv[i], "t_start", &t_start) || set(argv[i], "t_ramp", &t_ramp) ||
 		      set(argv[i], "t_hold", &t_hold) || set(argv[i], "hold", &hold) ||
 		      set(argv[i], "prev", &prev) || set(argv[i], "gap", &gap) ||
-		      set(argv[i], "moving", &moving) || set(argv[i], "seed", &seed))) {
+		      set(argv[i], "moving", &moving) || set(argv[i], "kick", &kick) ||
+		      set(argv[i], "seed", &seed))) {
 			fprintf(stderr, "whisker-gen: unknown key %s\n", argv[i]);
 			return 64;
 		}
 	}
 	synth_protocol_p p = { fs, (size_t)n, fn, zeta, off, drift, snr, clip, (int)nc, t_start,
 	                       t_ramp, t_hold, hold, prev, gap, moving != 0, units[u].scale,
-	                       (uint64_t)seed };
+	                       (uint64_t)seed, kick != 0 };
 	double *t = malloc(p.n * sizeof *t), *y = malloc(p.n * sizeof *y);
 	if (!t || !y)
 		return 71;
 	synth_protocol_truth tr = synth_protocol(&p, t, y);
 	banner(argc, argv);
-	printf("# truth: %d contact(s), each ramped in %g s%s; the last released at t = %.17g s\n",
-	       p.ncontact, t_ramp, p.moving ? " and let go moving" : ", held, let go at rest", tr.t_release);
+	if (p.kick)
+		printf("# truth: %d contact(s), the last a tap at t = %.17g s (the earlier ramped in %g s%s)\n",
+		       p.ncontact, tr.t_release, t_ramp, p.moving ? " and let go moving" : ", held, let go at rest");
+	else
+		printf("# truth: %d contact(s), each ramped in %g s%s; the last released at t = %.17g s\n",
+		       p.ncontact, t_ramp, p.moving ? " and let go moving" : ", held, let go at rest", tr.t_release);
 	printf("# truth: free decay from x0 = %.17g rad, v0 = %.17g rad/s about offset + drift t\n",
 	       tr.x0, tr.v0);
 	printf("# truth: fn = %.17g Hz, zeta = %.17g, sigma = %.17g 1/s, wd = %.17g rad/s, fd = %.17g Hz\n",

@@ -297,7 +297,7 @@ int main(void)
 			for (int k = 0; k < 10; k++) {
 				synth_protocol_p p = { 2000, 6000, 18, 5 / (2 * M_PI * 18), 0.01, 0.002,
 				                       snrs[j], 0, 1, 0.2, 0.25, 0.5, 0.05, 1.5, 0.3, 0, 1,
-				                       (uint64_t)(40 + k) };
+				                       (uint64_t)(40 + k), 0 };
 				synth_protocol_truth tr = synth_protocol(&p, T, Y);
 				whisker_rd_opts o;
 				whisker_error e;

@@ -1,0 +1,62 @@
+#!/bin/sh
+# Taps onto a whisker still ringing, and windows whose decay rate the
+# record does not fix, at a good SNR (the fitted amplitude 50 noise sd or
+# more, where the later-start checks used to be skipped):
+#  - a hold released, ringing for 5 periods, then a tap (whisker-gen
+#    protocol kick=1) at 40..55 dB: the fit started at the earlier release
+#    and gave sigma 70 and fd 48 standard errors off, exit 0 with W10
+#    only; the later starts' wd now disagrees, the start moves past the
+#    tap, and the fit holds the truth;
+#  - a ramp-hold-release record at zeta 0.46, 9 samples a period, 52 dB,
+#    from an independent closed-form generator (tests/data): the window
+#    started a period early, inside the hold, and gave fd 19 +- 3 Hz
+#    (truth 52.8), sigma 24 +- 35 1/s, exit 0; a sigma known to no better
+#    than half its value is now refused at every SNR, and --from at the
+#    release fits.
+. "$WHISKER_TOP/tests/cli/lib.sh"
+F="$WHISKER_BIN/whisker-fit"
+G="$WHISKER_BIN/whisker-gen"
+cd "$T" || exit 1
+
+# protocol: t_start, ramp, hold, gap (free ringing before the tap) in
+# periods of the mode; the tap's own ring about as large as the hold
+while read -r fs fn zeta snr hold prev th gap seed; do
+	T0=$(awk -v f="$fn" 'BEGIN { printf "%.10g", 1 / f }')
+	sg=$(awk -v f="$fn" -v z="$zeta" 'BEGIN { printf "%.10g", z * 2 * 3.14159265358979 * f }')
+	tr=$(awk -v T="$T0" -v th="$th" -v g="$gap" 'BEGIN { printf "%.10g", 0.1 + 1.3 * T + th * T + g * T }')
+	n=$(awk -v fs="$fs" -v tr="$tr" -v s="$sg" -v T="$T0" 'BEGIN { d = 5 / s; if (d > 80 * T) d = 80 * T; printf "%d", (tr + d) * fs }')
+	"$G" protocol kick=1 contacts=2 fs="$fs" n="$n" fn="$fn" zeta="$zeta" snr="$snr" \
+		hold="$hold" prev="$prev" t_start=0.1 t_ramp="$(awk -v T="$T0" 'BEGIN { print 1.3 * T }')" \
+		t_hold="$(awk -v T="$T0" -v h="$th" 'BEGIN { print h * T }')" \
+		gap="$(awk -v T="$T0" -v g="$gap" 'BEGIN { print g * T }')" \
+		offset=0.003 drift=0.001 seed="$seed" >k.csv
+	"$F" impulse --medium air --warnings none k.csv >o.csv
+	ok $? "tap onto a ringing whisker ($fs Hz, $fn Hz, zeta $zeta, $snr dB, $gap periods after the release): fits"
+	ok_fit_within o.csv "$(gen_truth k.csv sigma)" "$(gen_truth k.csv fd)" 3.29 "  "
+	t=$(csv_get o.csv t_from)
+	awk -v t="$t" -v r="$(gen_truth k.csv t)" -v T="$T0" 'BEGIN { exit !(t >= r - 0.01 * T && t <= r + 2 * T) }'
+	ok $? "  the window starts after the tap ($t s; tap at $(gen_truth k.csv t) s)"
+done <<'LIST'
+2000 48 0.01 50 0.01 1.5 2 5 1
+1000 48 0.02 40 -0.01 1.7025 0.65 5.7 58
+1000 48 0.02 55 0.01 1.75764 0 5.7 59
+5000 18 0.02 40 0.01 1.90607 0 5.7 93
+5000 48 0.02 55 0.01 1.61154 0.65 5.7 132
+5000 120 0.02 40 0.01 1.95938 1.5 5.7 166
+LIST
+
+D="$WHISKER_TOP/tests/data/hold-z046-552hz.csv"
+expect_fail 1 "the decay is not determined" "a window that starts inside a hold (zeta 0.46, 52 dB): refused" -- \
+	"$F" impulse --medium air --warnings none "$D"
+"$F" impulse --medium air --warnings none --from 0.1838 "$D" >o.csv
+ok $? "  --from at its release: fits"
+ok_fit_within o.csv 169.7229609 52.78283168 3.29 "  "
+
+# a tap onto a ringing whisker in an odd unit and sampling still fits
+"$G" protocol kick=1 contacts=2 fs=20000 n=60000 fn=48 zeta=0.01 snr=50 hold=0.01 prev=1.5 \
+	t_start=0.1 t_ramp=0.03 t_hold=0.05 gap=0.1 unit=mV seed=3 >m.csv
+"$F" impulse --medium air --warnings none m.csv >o.csv
+ok $? "the same in mV at 20 kHz: fits"
+ok_fit_within o.csv "$(gen_truth m.csv sigma)" "$(gen_truth m.csv fd)" 3.29 "  "
+
+done_testing
