@@ -637,7 +637,7 @@ static int run_report(options *o)
 	ro.theta_max = d.sens.theta_max;
 	ro.v_sat = d.sens.v_sat;
 	ro.dv = d.sens.dv;
-	if (!st && o->noisef)
+	if (!st && o->noisef && !isfinite(o->noise))
 		st = noise_file(o, &ro.noise, &err);
 	if (!st)
 		st = whisker_calib_report(&cal, &ro, &r, &err);

@@ -358,8 +358,16 @@ static whisker_status evaluate(const options *o, const whisker_design *d,
 		double mean[MAX_OUT];
 		if (o->skip_u)
 			st = whisker_uncertainty_check(use, u, err);
-		else if (o->mc)
+		else if (o->mc) {
 			st = whisker_monte_carlo(use, u, (size_t)o->mc, o->seed, mean, r->u_out, cnt, &rej, err);
+			/* draws with no valid design (a negative modulus, a length
+			 * below zero) are left out: beyond 1 % of them the rest is a
+			 * truncated distribution, not the normal inputs asked for */
+			if (!st && rej * 100 > (size_t)o->mc)
+				st = whisker_fail(err, WHISKER_EDATA, NULL, 0, NULL,
+				                  "--mc: %zu of %zu draws (%.3g %%) give no valid design (a negative modulus or length?): the uncertainties are too large for normal inputs (keep those of positive parameters below about 30 %%)",
+				                  rej, (size_t)o->mc, 100.0 * (double)rej / (double)o->mc);
+		}
 		else
 			st = whisker_gum(use, u, 0, NULL, r->u_out, NULL, err);
 	}

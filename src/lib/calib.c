@@ -1596,6 +1596,12 @@ static whisker_status read_csv_record(const char *path, const char *shown,
 	for (size_t j = 0; st == WHISKER_OK && j < nc; j++)
 		if (map[j] >= 0 && whisker_csv_field_len(csv, j) > 0)
 			st = whisker_csv_number(csv, j, calib_field(c, (size_t)map[j]), err);
+	/* one calibration: a record of several (whisker-calib tow with
+	 * several logs writes a row each) does not say which applies */
+	if (st == WHISKER_OK && (isfinite(c->a) || isfinite(c->C)) &&
+	    (st = whisker_csv_next(csv, &got, err)) == WHISKER_OK && got)
+		st = whisker_fail(err, WHISKER_EDATA, shown, whisker_csv_line(csv), NULL,
+		                  "the record holds more than one calibration row: keep the one that applies (a tow -o of one log)");
 out:
 	free(map);
 	whisker_csv_close(csv);
@@ -1654,6 +1660,15 @@ whisker_status whisker_calibration_read(const char *path,
 		}
 		if ((json = *p == '{'))
 			st = read_json(p, shown, line, c, &found, err);
+		/* one object: JSON lines of several calibrations do not say
+		 * which applies */
+		long l2 = line;
+		for (const char *q = p + 1; json && !st && *q; q++) {
+			l2 += *q == '\n';
+			if (*q == '\n' && q[1] == '{')
+				st = whisker_fail(err, WHISKER_EDATA, shown, l2, NULL,
+				                  "the record holds more than one calibration object: keep the one that applies (a tow -o of one log)");
+		}
 	}
 	if (!json && !in) {
 		st = read_csv_record(path, shown, c, err);

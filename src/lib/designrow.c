@@ -209,6 +209,17 @@ static whisker_status check_unknown(const whisker_csv *csv, size_t col, whisker_
 	                    "column \"%s\": not a parameter; did you mean \"%s%s\"?", name,
 	                    base != name ? "u_" : "", near);
 }
+/* A row's parameter column: the vocabulary's names, and C, the
+ * calibration constant as whisker-calib's calibration record names it
+ * (exact case), so that record pipes in. */
+static long row_param(const char *name)
+{
+	long id = whisker_param_lookup(name);
+	if (id < 0 && !strcmp(name, "C"))
+		id = whisker_param_lookup("calibration");
+	return id;
+}
+
 
 whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
                                          whisker_error *err)
@@ -229,7 +240,7 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 	}
 	for (size_t col = 0; col < nc; col++) {
 		const char *name = whisker_csv_colname(csv, col);
-		long id = whisker_param_lookup(name);
+		long id = row_param(name);
 
 		if (id >= 0 && id < WHISKER_MAX_PARAMS) {
 			if (m->param_col[id] >= 0)
@@ -242,7 +253,7 @@ whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv
 				return st;
 			m->param_col[id] = (long)col;
 			m->known++;
-		} else if (!strncasecmp(name, "u_", 2) && (id = whisker_param_lookup(name + 2)) >= 0 &&
+		} else if (!strncasecmp(name, "u_", 2) && (id = row_param(name + 2)) >= 0 &&
 		           id < WHISKER_MAX_PARAMS) {
 			if ((st = whisker_csv_set_unit(csv, col, whisker_param_get((size_t)id)->si_unit, err)))
 				return st;

@@ -234,7 +234,7 @@ static whisker_status rd_refine(rd_prob *P, double *p, const whisker_rd_opts *o,
 	for (int round = 0; round < RD_MAXROUND; round++) {
 		if (white_setup(&W, p, F, H))
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-			                    "ring-down fit: parameters not identifiable (singular Jacobian)");
+			                    "ring-down fit did not converge: its parameters are not identifiable in this window (singular Jacobian)");
 		double dec = newton_decrement(&W, g);
 		*rounds = round;
 		if (dec < RD_NEWTON_TOL && !(Hinit && round == 0))
@@ -268,7 +268,7 @@ static whisker_status rd_refine(rd_prob *P, double *p, const whisker_rd_opts *o,
 				break;
 			}
 			return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-			                    "ring-down fit: NLopt failed: %s",
+			                    "ring-down fit did not converge: the optimiser (NLopt) stopped with %s: the free-decay model does not follow this window (a contact or hold inside it?)",
 			                    nlopt_result_to_string(rc));
 		}
 		double pn[FIT_MAXP];

@@ -288,8 +288,10 @@ static whisker_status cells(whisker_log_stream *s, double *v, whisker_error *err
 			whisker_format_double(c->max_abs, 0, b);
 			return whisker_fail(err, WHISKER_EDATA, s->info.path,
 			                    whisker_csv_line(s->csv), s->info.header[j],
-			                    "%s%s%s is out of range for %s (|%s| <= %s%s%s): a slip of a digit or of the column's unit?",
-			                    a, *u ? " " : "", u, c->name, c->name, b, *u ? " " : "", u);
+			                    "%s%s%s is out of range for %s (|%s| <= %s%s%s): a slip of a digit or of the column's unit?%s",
+			                    a, *u ? " " : "", u, c->name, c->name, b, *u ? " " : "", u,
+			                    !strcmp(c->si_unit ? c->si_unit : "", "s") && fabs(v[j]) > 1e8 ?
+			                    " (clock time stamps, such as seconds since 1970: subtract the first)" : "");
 		}
 	}
 	return WHISKER_OK;

@@ -42,6 +42,11 @@ within_u "$(csv_get cal.csv v0)" 0.05 "$(csv_get cal.csv u_v0)" 2.05 "tow v0 (95
 within_u "$(csv_get cal.csv cd_eff)" 1.1998353 "$(csv_get cal.csv u_cd_eff)" 2.05 "cd_eff = 4 K a/(C l L rho A) (truth 1.1998)"
 is_rel "$(csv_get cal.csv a_pred)" "$(awk -v c="$(csv_get cal.csv C)" 'BEGIN { printf "%.17g", 1.0001372685408e-4 * c }')" 1e-9 "a_pred = eq 2 with the bench C"
 is_eq "$(csv_get cal.csv C)" "$(csv_get b.csv C)" "the record carries the bench C"
+# the record pipes into whisker-design: its C column is the calibration
+# (it was ignored: a from the default C = 1 V/m, 25 x too small)
+"$WHISKER_BIN/whisker-design" --preset EF10 --columns a --warnings none cal.csv >da.csv 2>/dev/null
+"$WHISKER_BIN/whisker-design" --preset EF10 --calibration "$(csv_get cal.csv C)" --columns a --warnings none >db.csv 2>/dev/null
+is_rel "$(csv_get da.csv a)" "$(csv_get db.csv a)" 1e-12 "whisker-design reads the record's C: a = $(csv_get da.csv a)"
 is_eq "$(csv_get cal.csv speeds)" 10 "10 speeds, 30 runs: $(csv_get cal.csv runs)"
 # a bench record made with another l: cd_eff depends on the slope C l only
 "$C" bench --preset EF10 --follicle-length 20mm "$DATA/bench-ef10.csv" -o b20.csv 2>/dev/null
@@ -108,6 +113,9 @@ is_rel "$(csv_get rs.csv umax)" "$(awk -v a="$a" -v v0="$v0" 'BEGIN { printf "%.
 "$C" report --noise-file "$DATA/still-ef10.csv" cal.csv >rn.csv 2>/dev/null
 sd=$(awk -F, '!/^#/ && !/^t/ { n++; s += $2; q += $2 * $2 } END { m = s / n; printf "%.17g", sqrt((q - n * m * m) / (n - 1)) }' "$DATA/still-ef10.csv")
 is_rel "$(csv_get rn.csv resolution)" "$(awk -v s="$sd" 'BEGIN { printf "%.17g", 2 * s }')" 1e-6 "resolution = 2 x the still-water SD"
+# --noise wins over --noise-file, as in apply (report used the file's)
+"$C" report --noise 1e-5 --noise-file "$DATA/still-ef10.csv" cal.csv >rb.csv 2>/dev/null
+is_rel "$(csv_get rb.csv resolution)" 2e-5 1e-12 "report: --noise given with --noise-file wins (resolution 2 x 1e-5)"
 
 # --- plots ---------------------------------------------------------------
 if command -v gnuplot >/dev/null 2>&1; then
@@ -147,6 +155,12 @@ awk -F, 'NR == 400 { $1 = $1 - 1 } { print }' OFS=, "$DATA/tow-raw-ef10.csv" >ba
 expect_fail 65 "time goes backwards" "tow raw: time backwards" -- "$C" tow back.csv
 expect_fail 65 "not a calibration" "apply: a tow log is not a calibration" -- "$C" apply "$DATA/tow-ef10.csv" exact.csv
 expect_fail 66 "nonexistent" "apply: no calibration file" -- "$C" apply nonexistent.csv exact.csv
+# tow with two logs writes two rows; apply and report took the first in silence
+"$C" tow --preset EF10 --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv" "$DATA/tow-ef10.csv" -o cal2.csv 2>/dev/null
+expect_fail 65 "more than one calibration row" "report: a record of two calibrations" -- "$C" report --noise 1e-5 cal2.csv
+expect_fail 65 "more than one calibration row" "apply: a record of two calibrations" -- "$C" apply cal2.csv exact.csv
+"$C" tow --preset EF10 --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv" "$DATA/tow-ef10.csv" --format json -o cal2.json 2>/dev/null
+expect_fail 65 "cal2.json:2: the record holds more than one calibration object" "report: JSON lines of two calibrations" -- "$C" report --noise 1e-5 cal2.json
 expect_fail 64 "calibration record" "apply: no CAL" -- "$C" apply
 printf 't,v\n0,0.05\n0.01,0.051\n0.03,0.052\n0.04,0.05\n' >gap.csv
 expect_fail 65 "uniform sampling" "apply: low-pass on a non-uniform record" -- "$C" apply --lowpass 5 cal.csv gap.csv

@@ -62,6 +62,10 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "u_fn") k = i } NR == 2 {
 ok $? "u_fn > 0 from the preset's modulus"
 "$D" --preset EF10 --u-modulus 2kPa --mc 20000 >umc.csv 2>/dev/null
 is_rel "$(csv_get umc.csv u_k1)" 0.36 0.02 "Monte Carlo: u_k1 from the preset's modulus (2 %, N = 20000)"
+# u 200 %: about 31 % of the normal draws have a negative modulus; they
+# were left out silently, the u_ columns those of a truncated distribution
+expect_fail 65 "give no valid design" "Monte Carlo with 31 % invalid draws: refused" -- \
+	"$D" --preset EF10 --u-modulus 200% --mc 2000
 "$D" --preset EF10 --u-viscosity 0.6 >uv.csv 2>/dev/null
 is_rel "$(csv_get uv.csv u_b1)" "$(awk -v b="$(csv_get uv.csv b1)" 'BEGIN { print b / 10 }')" 1e-6 "--u-viscosity reaches the preset's b1 (u_b1 = b1 u_mu/mu, mu = 6 Pa s)"
 printf 'length,u_modulus\n0.17,2e3\n' >urow.csv
@@ -69,6 +73,13 @@ printf 'length,u_modulus\n0.17,2e3\n' >urow.csv
 is_rel "$(csv_get urow.out u_k1)" 0.36 1e-6 "a u_modulus column reaches the preset's k1"
 "$D" --preset EF10 --k1 3.6 --u-modulus 2kPa >uk.csv 2>/dev/null
 is_rel "$(csv_get uk.csv u_k1)" 0 0 "a k1 given by an option stays as given"
+
+# --- time stamps out of range: a unit slip, or a logger's clock ---------
+printf 't,theta\n1700000000,0.1\n1700000000.001,0.2\n' >epoch.csv
+expect_fail 65 "subtract the first" "clock time stamps (s since 1970): the hint to subtract the first" -- \
+	"$F" impulse epoch.csv
+printf 't,theta\n2000000000000,0.1\n2000000000001,0.2\n' >big.csv
+expect_fail 65 "slip of a digit or of the column's unit" "t of 2e12 s: out of range" -- "$F" impulse big.csv
 
 # --- whisker-fit: --help and W12 agree on the medium ---------------------
 "$F" --help >fh.txt

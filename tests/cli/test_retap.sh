@@ -52,6 +52,15 @@ expect_fail 1 "the decay is not determined" "a window that starts inside a hold 
 ok $? "  --from at its release: fits"
 ok_fit_within o.csv 169.7229609 52.78283168 3.29 "  "
 
+# a window the optimiser cannot fit (16 dB, zeta 0.3, 11 samples a
+# period, independent generator): a refusal that says what to do (it
+# said "NLopt failed: FAILURE")
+D2="$WHISKER_TOP/tests/data/hold-z030-1638hz.csv"
+expect_fail 1 "set the free decay by hand" "a window the optimiser cannot fit: refused with the --from hint" -- \
+	"$F" impulse --medium air --warnings none "$D2"
+grep -q "did not converge: the optimiser" "$T/err"
+ok $? "  the reason in the project's words"
+
 # a tap onto a ringing whisker in an odd unit and sampling still fits
 "$G" protocol kick=1 contacts=2 fs=20000 n=60000 fn=48 zeta=0.01 snr=50 hold=0.01 prev=1.5 \
 	t_start=0.1 t_ramp=0.03 t_hold=0.05 gap=0.1 unit=mV seed=3 >m.csv

@@ -712,9 +712,14 @@ static void test_record(void)
 		fclose(f);
 		ok(whisker_calibration_read(path, &back, &e) == WHISKER_EDATA && strstr(e.msg, "not a calibration"), "a tow log is not a calibration: %s", e.msg);
 		f = fopen(pj, "w");
+		fprintf(f, "{\"a\": \"x\", \"C\": 1.5}\n");
+		fclose(f);
+		ok(whisker_calibration_read(pj, &back, &e) == WHISKER_OK && back.C == 1.5 && isnan(back.a), "JSON: text values ignored");
+		f = fopen(pj, "w");
 		fprintf(f, "{\"a\": \"x\", \"C\": 1.5}\n{\"a\": 3}\n");
 		fclose(f);
-		ok(whisker_calibration_read(pj, &back, &e) == WHISKER_OK && back.C == 1.5 && isnan(back.a), "JSON: text values ignored, first line only");
+		ok(whisker_calibration_read(pj, &back, &e) == WHISKER_EDATA && e.line == 2 && strstr(e.msg, "more than one calibration"),
+		   "JSON: a second object is an error, not ignored: %s", e.msg);
 		f = fopen(pj, "w");
 		fprintf(f, "{\"a\": 1.2.3}\n");
 		fclose(f);
