@@ -745,6 +745,7 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 #define RD_MIN_SAMPLES 16     /* samples a window or a free decay needs    */
 #define RD_CLIP_RUN 3         /* samples at an extreme that make it a clip  */
 #define RD_CLIP_EPS 1e-12     /* "at the extreme", relative to the range   */
+#define RD_TAIL_FRAC_SHORT (1 - 1.0 / 16) /* (or of the last 1/16, below) */
 #define RD_TAIL_FRAC 0.75     /* the baseline is the median of the last    */
                               /* quarter of the window                      */
 #define RD_NOISE_FLOOR 1e-9   /* noise floor relative to the range         */
@@ -795,6 +796,10 @@ typedef struct {
 	double p[FIT_MAXP], H[FIT_MAXP * FIT_MAXP], F;
 	int oscillating;
 	int sigma_drifts;          /* sigma changes along the record (W10)   */
+	double tail_frac;          /* the baseline's tail: from this fraction */
+	                           /* of the window on                        */
+	int late_start;            /* the first start fell in the last 16    */
+	                           /* samples                                 */
 	int censored;              /* the clip levels censor most samples    */
 	double cov[FIT_MAXP * FIT_MAXP];
 	double rho, gcorr;         /* residual lag-1 autocorrelation; the   */
@@ -991,7 +996,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 	}
 	/* the baseline (offset and drift): a straight line through the tail */
 	{
-		size_t i0 = w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC);
+		size_t i0 = w0 + (size_t)((double)(w1 - w0) * C->tail_frac);
 		double sw = 0, st = 0, sy = 0, stt = 0, sty = 0, tm = t[i0];
 		for (size_t i = i0; i < w1; i++) {
 			if (C->clip && C->clip[i])
@@ -1298,7 +1303,7 @@ static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
 
 	memset(P, 0, sizeof *P);
 	P->t = t; P->y = y; P->clip = C->clip; P->q = 1; P->drift = o->drift != 0;
-	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * RD_TAIL_FRAC), w1);
+	C->base = median_of(y, C->clip, w0 + (size_t)((double)(w1 - w0) * C->tail_frac), w1);
 	if (!isfinite(C->base))
 		C->base = median_of(y, NULL, w0, w1);
 	size_t ia = w0;
@@ -3303,8 +3308,10 @@ static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
 	if (!st)
 		st = rd_free_decay(C, err);
 	int fitting = !st;
-	if (!st)
+	if (!st) {
 		st = rd_fit_from(C, C->s0, err);
+		C->late_start = st == WHISKER_ENOSOLUTION && C->P.i1 < C->s0 + RD_MIN_SAMPLES;
+	}
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_retry_later(C, err);
 	if (!st && !isfinite(o_in->t_from))
@@ -3432,6 +3439,7 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 		memset(&rr, 0, sizeof rr);
 		whisker_error_clear(&e2);
 		D.t = C->t; D.y = ys; D.n = C->n; D.o = C->o; D.r = &rr; D.seed = C->p;
+		D.tail_frac = C->tail_frac;
 		whisker_status s2 = rd_run(&D, l2, &e2);
 		if (s2 == WHISKER_ENOMEM || s2 == WHISKER_EINTERNAL) {
 			rd_fit_free(&D);
@@ -3481,8 +3489,34 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		return st;
 	memset(&C, 0, sizeof C);
 	C.t = t; C.y = y; C.n = n; C.o = o_in; C.r = r;
+	C.tail_frac = RD_TAIL_FRAC;
 	double lin[FIT_MAXP * FIT_MAXP];
 	st = rd_run(&C, lin, err);
+	/* a first start in the record's last samples: the baseline, taken
+	 * from the last quarter, lay in a long hold (a hold of 40 periods
+	 * released shortly before the record ends); again with the baseline
+	 * from the last 1/16, keeping the refusal where that fails too */
+	if (st == WHISKER_ENOSOLUTION && C.late_start && !isfinite(o_in->t_from)) {
+		rd_fit D;
+		whisker_error e2;
+		whisker_rd_fit rsave = *r;
+		memset(&D, 0, sizeof D);
+		memset(r, 0, sizeof *r);
+		whisker_error_clear(&e2);
+		D.t = t; D.y = y; D.n = n; D.o = o_in; D.r = r;
+		D.tail_frac = RD_TAIL_FRAC_SHORT;
+		whisker_status s2 = rd_run(&D, lin, &e2);
+		if (s2 == WHISKER_OK || s2 == WHISKER_ENOMEM || s2 == WHISKER_EINTERNAL) {
+			rd_fit_free(&C);
+			C = D;
+			st = s2;
+			if (err)
+				*err = e2;
+		} else {
+			rd_fit_free(&D);
+			*r = rsave;
+		}
+	}
 	int full = 0;
 	if (!st && C.oscillating)
 		st = rd_bootstrap_full(&C, lin, &full);

@@ -12,7 +12,8 @@
 #    started a period early, inside the hold, and gave fd 19 +- 3 Hz
 #    (truth 52.8), sigma 24 +- 35 1/s, exit 0; a sigma known to no better
 #    than half its value is now refused at every SNR, and --from at the
-#    release fits.
+#    release fits;
+#  - a long hold released shortly before the record ends.
 . "$WHISKER_TOP/tests/cli/lib.sh"
 F="$WHISKER_BIN/whisker-fit"
 G="$WHISKER_BIN/whisker-gen"
@@ -60,6 +61,25 @@ expect_fail 1 "set the free decay by hand" "a window the optimiser cannot fit: r
 	"$F" impulse --medium air --warnings none "$D2"
 grep -q "did not converge: the optimiser" "$T/err"
 ok $? "  the reason in the project's words"
+
+# a hold of 40 periods released 6.7 decay times before the record ends
+# (zeta 0.36, 50 dB, the drift the way of the hold): the baseline, taken
+# from the last quarter, lay in the hold, the first start fell in the
+# last samples, and the record was refused ("the free decay after t =
+# 0.7149 s holds fewer than 16 samples"); the baseline from the last 1/16
+# finds the release
+T0=$(awk 'BEGIN { printf "%.10g", 1 / 71.376 }')
+for seed in 1 2 3; do
+	"$G" protocol fs=9915.47 n=7089 fn=71.376 zeta=0.359 snr=50 hold=-0.0125 offset=-0.016 drift=-0.0037 \
+		t_start="$(awk -v T="$T0" 'BEGIN { print 4.5 * T }')" t_ramp="$(awk -v T="$T0" 'BEGIN { print 3.52 * T }')" \
+		t_hold="$(awk -v T="$T0" 'BEGIN { print 40 * T }')" seed=$seed >h.csv
+	"$F" impulse --medium air --warnings none h.csv >o.csv
+	ok $? "a 40-period hold released near the record's end (seed $seed): fits"
+	ok_fit_within o.csv "$(gen_truth h.csv sigma)" "$(gen_truth h.csv fd)" 3.29 "  "
+	t=$(csv_get o.csv t_release)
+	awk -v t="$t" -v r="$(gen_truth h.csv t)" 'BEGIN { exit !(t >= r - 2e-4 && t <= r + 1e-3) }'
+	ok $? "  t_release $t at the release ($(gen_truth h.csv t) s)"
+done
 
 # a tap onto a ringing whisker in an odd unit and sampling still fits
 "$G" protocol kick=1 contacts=2 fs=20000 n=60000 fn=48 zeta=0.01 snr=50 hold=0.01 prev=1.5 \
