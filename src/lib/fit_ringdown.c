@@ -745,6 +745,7 @@ static whisker_status fit_stage(rd_prob *P, double *p, const whisker_rd_opts *o,
 #define RD_MIN_SAMPLES 16     /* samples a window or a free decay needs    */
 #define RD_CLIP_RUN 3         /* samples at an extreme that make it a clip  */
 #define RD_CLIP_EPS 1e-12     /* "at the extreme", relative to the range   */
+#define RD_QUANT_SAME 0.05    /* quantised: > 5 % of neighbours equal      */
 #define RD_TAIL_FRAC_SHORT (1 - 1.0 / 16) /* (or of the last 1/16, below) */
 #define RD_TAIL_FRAC 0.75     /* the baseline is the median of the last    */
                               /* quarter of the window                      */
@@ -798,6 +799,7 @@ typedef struct {
 	int sigma_drifts;          /* sigma changes along the record (W10)   */
 	double tail_frac;          /* the baseline's tail: from this fraction */
 	                           /* of the window on                        */
+	int quantised;             /* steps of the ADC above the noise       */
 	int late_start;            /* the first start fell in the last 16    */
 	                           /* samples                                 */
 	int censored;              /* the clip levels censor most samples    */
@@ -853,13 +855,17 @@ static whisker_status rd_window(rd_fit *C, whisker_error *err)
 		                    isfinite(o->t_from) ? o->t_from : t[0],
 		                    isfinite(o->t_to) ? o->t_to : t[n - 1]);
 	C->ymax = C->ymin = y[C->w0];
+	size_t same = 0;
 	for (size_t i = C->w0; i < C->w1; i++) {
 		if (y[i] > C->ymax)
 			C->ymax = y[i];
 		if (y[i] < C->ymin)
 			C->ymin = y[i];
+		same += i > C->w0 && y[i] == y[i - 1];
 	}
 	C->range = C->ymax - C->ymin;
+	/* a coarse ADC: many neighbours exactly equal (noise below a step) */
+	C->quantised = (double)same > RD_QUANT_SAME * (double)(C->w1 - C->w0);
 	if (!(C->range > 0))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "the signal is constant: no ring-down");
@@ -1739,6 +1745,10 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 		}
 		double chi2 = good ? dw * dw / d / gc : expo ? ds * ds / a :
 		              (d * ds * ds - 2 * b * ds * dw + a * dw * dw) / (a * d - b * b);
+		/* a later window without noise (a quantised record's flat
+		 * stretch: zero variance) says nothing */
+		if (!isfinite(chi2))
+			continue;
 		if (chi2 > worst) {
 			worst = chi2;
 			*at = s;
@@ -1775,11 +1785,13 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 
 /* Where rd_later_chi2 applies: a poor SNR, or an oscillating fit sampled
  * at 20 fd or more (below, the whole fit's replicates carry the start
- * choice, rd_bootstrap_full). */
+ * choice, rd_bootstrap_full) whose record is not quantised above its
+ * noise (an ADC step then sets the residuals, not the noise the
+ * variances assume: later starts disagree by chance). */
 static int rd_later_applies(const rd_fit *C)
 {
 	return rd_poor_snr(C) ||
-	       (!C->P.expo && 2 * M_PI / C->P.dt >= RD_FS_FD * fabs(C->p[PW]));
+	       (!C->P.expo && !C->quantised && 2 * M_PI / C->P.dt >= RD_FS_FD * fabs(C->p[PW]));
 }
 
 /* A fit that its own later samples contradict is not one free decay:

@@ -13,7 +13,8 @@
 #    (truth 52.8), sigma 24 +- 35 1/s, exit 0; a sigma known to no better
 #    than half its value is now refused at every SNR, and --from at the
 #    release fits;
-#  - a long hold released shortly before the record ends.
+#  - a long hold released shortly before the record ends;
+#  - a record quantised above its noise (a coarse ADC).
 . "$WHISKER_TOP/tests/cli/lib.sh"
 F="$WHISKER_BIN/whisker-fit"
 G="$WHISKER_BIN/whisker-gen"
@@ -79,6 +80,19 @@ for seed in 1 2 3; do
 	t=$(csv_get o.csv t_release)
 	awk -v t="$t" -v r="$(gen_truth h.csv t)" 'BEGIN { exit !(t >= r - 2e-4 && t <= r + 1e-3) }'
 	ok $? "  t_release $t at the release ($(gen_truth h.csv t) s)"
+done
+
+# a hold at 60 dB read through an ADC whose step (1e-4 rad, 1 % of the
+# hold) is 14 x the noise: neighbouring samples are often equal, the
+# residuals are the steps, not noise, and later starts disagreed by
+# chance (the fit moved to them: sigma 200..700 against 91.6, or "-nan
+# noise variances"); a quantised record keeps the poor-SNR checks only
+for seed in 1 3 4 6 8; do
+	"$G" protocol fs=5000 n=3000 fn=54 zeta=0.27 snr=60 t_start=0.05 t_ramp=0.03 t_hold=0.05 hold=0.01 seed=$seed |
+		awk -F, '/^#/ || /^t/ { print; next } { printf "%s,%.6f\n", $1, int($2 / 0.0001 + ($2 < 0 ? -0.5 : 0.5)) * 0.0001 }' >q.csv
+	"$F" impulse --medium air --warnings none q.csv >o.csv
+	ok $? "a hold read through a coarse ADC (seed $seed): fits"
+	ok_fit_within o.csv "$(gen_truth q.csv sigma)" "$(gen_truth q.csv fd)" 3.29 "  "
 done
 
 # a tap onto a ringing whisker in an odd unit and sampling still fits
