@@ -48,6 +48,7 @@ typedef struct {
 	int weighted, order, causal, linebuf;
 	double noise, thresh, lowpass, rate, cover, at[64];
 	int nat;
+	unsigned given;      /* the program options given (bit key - CLI_OPT_PROG) */
 	/* apply: samples whose angle passes max-angle (W04) */
 	double th_max, th_seen;
 	unsigned long long n_over, n_all;
@@ -68,6 +69,8 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 	options *o = ctx;
 	unsigned long long k;
 	whisker_status st;
+	if (key >= CLI_OPT_PROG && key - CLI_OPT_PROG < 32)
+		o->given |= 1u << (key - CLI_OPT_PROG);
 	switch (key) {
 	case OPT_ANGLE: o->angle_col = arg; return WHISKER_OK;
 	case OPT_VOLT: o->volt_col = arg; return WHISKER_OK;
@@ -148,6 +151,42 @@ static const cli_program program = {
 	.see_also = "whisker-fit(1), whisker-design(1), whisker(7)",
 };
 
+/* The subcommands each program option acts in (B bench, T tow, A apply,
+ * R report): one given to another is an error, not ignored. */
+enum { SC_B = 1, SC_T = 2, SC_A = 4, SC_R = 8 };
+static const struct { int key; unsigned in; } opt_scope[] = {
+	{ OPT_ANGLE, SC_B }, { OPT_VOLT, SC_B | SC_T | SC_A | SC_R }, { OPT_SPEEDC, SC_T },
+	{ OPT_TIMEC, SC_T | SC_A }, { OPT_BENCH, SC_T }, { OPT_CALF, SC_T }, { OPT_WINDOW, SC_T },
+	{ OPT_ACCEL, SC_T }, { OPT_MINDUR, SC_T }, { OPT_TRIM, SC_T }, { OPT_UNWEIGHTED, SC_T },
+	{ OPT_PLOT, SC_B | SC_T }, { OPT_NOISE, SC_A | SC_R }, { OPT_NOISEF, SC_A | SC_R },
+	{ OPT_COVER, SC_R }, { OPT_THRESH, SC_A }, { OPT_LOWPASS, SC_A }, { OPT_ORDER, SC_A },
+	{ OPT_CAUSAL, SC_A }, { OPT_RATE, SC_A }, { OPT_LINEBUF, SC_A }, { OPT_AT, SC_R },
+};
+
+static whisker_status check_scope(const options *o)
+{
+	static const char *const names[] = { "bench", "tow", "apply", "report" };
+	unsigned sc = 0;
+	for (unsigned i = 0; i < 4; i++)
+		if (!strcmp(o->cmd, names[i]))
+			sc = 1u << i;
+	for (size_t k = 0; k < sizeof opt_scope / sizeof opt_scope[0]; k++) {
+		int key = opt_scope[k].key;
+		if (!(o->given & (1u << (key - CLI_OPT_PROG))) || (opt_scope[k].in & sc))
+			continue;
+		char in[40] = "";
+		for (unsigned i = 0; i < 4; i++)
+			if (opt_scope[k].in & (1u << i))
+				snprintf(in + strlen(in), sizeof in - strlen(in), "%s%s", in[0] ? ", " : "", names[i]);
+		const char *name = "?";
+		for (size_t j = 0; prog_opts[j].name; j++)
+			if (prog_opts[j].key == key)
+				name = prog_opts[j].name;
+		return cli_bad((cli *)&o->c, "--%s does nothing in %s (it applies to %s)", name, o->cmd, in);
+	}
+	return WHISKER_OK;
+}
+
 static int parse_options(int argc, char **argv, options *o)
 {
 	cli *c = &o->c;
@@ -178,6 +217,8 @@ static int parse_options(int argc, char **argv, options *o)
 		             strcmp(o->cmd, "bench") ? "a calibration constant C" : "bench");
 	else if (o->bench && o->calf)
 		st = cli_bad(c, "give --bench or --calibration-file, not both");
+	else
+		st = check_scope(o);
 	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 

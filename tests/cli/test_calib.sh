@@ -155,6 +155,12 @@ awk -F, 'NR == 400 { $1 = $1 - 1 } { print }' OFS=, "$DATA/tow-raw-ef10.csv" >ba
 expect_fail 65 "time goes backwards" "tow raw: time backwards" -- "$C" tow back.csv
 expect_fail 65 "not a calibration" "apply: a tow log is not a calibration" -- "$C" apply "$DATA/tow-ef10.csv" exact.csv
 expect_fail 66 "nonexistent" "apply: no calibration file" -- "$C" apply nonexistent.csv exact.csv
+# an option of another subcommand is an error, not ignored (they exited 0)
+expect_fail 64 "--lowpass does nothing in bench (it applies to apply)" "bench --lowpass" -- "$C" bench --preset EF10 --lowpass 5 "$DATA/bench-ef10.csv"
+expect_fail 64 "--at does nothing in tow (it applies to report)" "tow --at" -- "$C" tow --preset EF10 --at 0.3 "$DATA/tow-ef10.csv"
+expect_fail 64 "--window does nothing in apply (it applies to tow)" "apply --window" -- "$C" apply --window 3 cal.csv exact.csv
+expect_fail 64 "--bench does nothing in report" "report --bench" -- "$C" report --noise 1e-5 --bench "$DATA/bench-ef10.csv" cal.csv
+expect_fail 64 "--coverage does nothing in apply" "apply --coverage" -- "$C" apply --coverage 3 cal.csv exact.csv
 # tow with two logs writes two rows; apply and report took the first in silence
 "$C" tow --preset EF10 --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv" "$DATA/tow-ef10.csv" -o cal2.csv 2>/dev/null
 expect_fail 65 "more than one calibration row" "report: a record of two calibrations" -- "$C" report --noise 1e-5 cal2.csv
