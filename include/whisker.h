@@ -1574,6 +1574,9 @@ typedef struct {
 	double range_check;      /* sqrt(C l theta_max/dv) (eq 21) when theta_max sets umax */
 	whisker_inverse inv;     /* the inverse behind u_U                    */
 	double u_a;
+	/* the bench fit's, from the record (NAN without a bench part):
+	 * % of the full-scale output (ANSI/ISA-S37.1) */
+	double linearity, hysteresis, repeatability;
 } whisker_report;
 
 /* The figures at one speed U. */

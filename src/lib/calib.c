@@ -1790,6 +1790,9 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 
 	memset(r, 0, sizeof *r);
 	r->dv = r->noise = r->umin = r->umax = r->u_umin = r->range = r->span = r->range_check = NAN;
+	r->linearity = c->linearity;
+	r->hysteresis = c->hysteresis;
+	r->repeatability = c->repeatability;
 	if ((st = whisker_calibration_inverse(c, NAN, NAN, &r->inv, err)))
 		return st;
 	if (isfinite(o->dv) && o->dv > 0)
@@ -1848,6 +1851,9 @@ static const whisker_column report_cols[] = {
 	{ "range", "1", "dynamic range umax/umin", WHISKER_COL_NUM, RF(range), 0, NULL },
 	{ "span", "m/s", "span umax - umin", WHISKER_COL_NUM, RF(span), 0, NULL },
 	{ "range_check", "1", "sqrt(C l theta_max/dv) of whisker(7) eq 21 (when the angle limits)", WHISKER_COL_NUM, RF(range_check), 0, NULL },
+	{ "linearity", "1", "bench: largest residual of the line, % of full-scale output", WHISKER_COL_NUM, RF(linearity), 0, NULL },
+	{ "hysteresis", "1", "bench: largest unloading - loading difference, % of full-scale output", WHISKER_COL_NUM, RF(hysteresis), 0, NULL },
+	{ "repeatability", "1", "bench: spread of the sweeps' lines, % of full-scale output", WHISKER_COL_NUM, RF(repeatability), 0, NULL },
 };
 #undef RF
 #define SF(f) offsetof(whisker_report_speed, f)

@@ -113,6 +113,10 @@ is_rel "$(csv_get rs.csv umax)" "$(awk -v a="$a" -v v0="$v0" 'BEGIN { printf "%.
 "$C" report --noise-file "$DATA/still-ef10.csv" cal.csv >rn.csv 2>/dev/null
 sd=$(awk -F, '!/^#/ && !/^t/ { n++; s += $2; q += $2 * $2 } END { m = s / n; printf "%.17g", sqrt((q - n * m * m) / (n - 1)) }' "$DATA/still-ef10.csv")
 is_rel "$(csv_get rn.csv resolution)" "$(awk -v s="$sd" 'BEGIN { printf "%.17g", 2 * s }')" 1e-6 "resolution = 2 x the still-water SD"
+# the bench fit's linearity, hysteresis and repeatability (% FSO) from the record
+for k in linearity hysteresis repeatability; do
+	is_rel "$(csv_get rn.csv $k)" "$(csv_get cal.csv $k)" 1e-15 "report: $k = the record's ($(csv_get cal.csv $k) %)"
+done
 # --noise wins over --noise-file, as in apply (report used the file's)
 "$C" report --noise 1e-5 --noise-file "$DATA/still-ef10.csv" cal.csv >rb.csv 2>/dev/null
 is_rel "$(csv_get rb.csv resolution)" 2e-5 1e-12 "report: --noise given with --noise-file wins (resolution 2 x 1e-5)"
