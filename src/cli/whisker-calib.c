@@ -163,9 +163,9 @@ static const struct { int key; unsigned in; } opt_scope[] = {
 	{ OPT_CAUSAL, SC_A }, { OPT_RATE, SC_A }, { OPT_LINEBUF, SC_A }, { OPT_AT, SC_R },
 };
 
-static whisker_status check_scope(const options *o)
+static whisker_status check_scope(options *o)
 {
-	static const char *const names[] = { "bench", "tow", "apply", "report" };
+	const char *const *names = subcommands; /* in the order of SC_* */
 	unsigned sc = 0;
 	for (unsigned i = 0; i < 4; i++)
 		if (!strcmp(o->cmd, names[i]))
@@ -182,7 +182,7 @@ static whisker_status check_scope(const options *o)
 		for (size_t j = 0; prog_opts[j].name; j++)
 			if (prog_opts[j].key == key)
 				name = prog_opts[j].name;
-		return cli_bad((cli *)&o->c, "--%s does nothing in %s (it applies to %s)", name, o->cmd, in);
+		return cli_bad(&o->c, "--%s does nothing in %s (it applies to %s)", name, o->cmd, in);
 	}
 	return WHISKER_OK;
 }

@@ -209,6 +209,7 @@ static whisker_status check_unknown(const whisker_csv *csv, size_t col, whisker_
 	                    "column \"%s\": not a parameter; did you mean \"%s%s\"?", name,
 	                    base != name ? "u_" : "", near);
 }
+
 /* A row's parameter column: the vocabulary's names, and C, the
  * calibration constant as whisker-calib's calibration record names it
  * (exact case), so that record pipes in. */
@@ -219,7 +220,6 @@ static long row_param(const char *name)
 		id = whisker_param_lookup("calibration");
 	return id;
 }
-
 
 whisker_status whisker_design_map_header(whisker_design_map *m, whisker_csv *csv,
                                          whisker_error *err)

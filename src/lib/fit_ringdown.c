@@ -1694,7 +1694,7 @@ static int rd_refit_at(const rd_fit *C, size_t s, size_t i1, rd_fit *D)
  * Returns the chi^2 of the worst later start (*at: its sample; 0 and *at
  * = 0 when none applies), *split the largest split statistic (*at_split
  * its start). */
-static double rd_resid_rho(const rd_fit *C);
+static double rd_colour_gain(const rd_fit *C, double *rho);
 static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_split)
 {
 	const rd_prob *P = &C->P;
@@ -1713,16 +1713,7 @@ static double rd_later_chi2(rd_fit *C, size_t *at, double *split, size_t *at_spl
 	double unit = expo ? 1 / p[ES] : 2 * M_PI / fabs(p[PW]);
 	double tend = t[P->i1 - 1];
 	whisker_rd_fit rsave = *C->r;
-	double gc = 1;
-	if (good) {
-		double rho = rd_resid_rho(C);
-		if (rho > 0) {
-			double cw = cos(p[PW] * P->dt);
-			double g = (1 - rho * rho) / (1 - 2 * rho * cw + rho * rho);
-			if (g > 1)
-				gc = g;
-		}
-	}
+	double rho_g, gc = good ? rd_colour_gain(C, &rho_g) : 1;
 	double amp = good ? RD_LATER_AMP_GOOD : RD_LATER_AMP;
 	for (double c = 0.5 * unit; P->t0 + c < tend; c *= 2) {
 		if (A * exp(-rate * c) < amp * C->noise_w)
@@ -2614,12 +2605,24 @@ static double rd_resid_rho(const rd_fit *C)
 	return rho > 0.999 ? 0.999 : rho;
 }
 
+/* How much correlated residuals widen the variance of a decaying
+ * sinusoid's parameters over white noise of the same variance: for lag-1
+ * correlation rho (first-order autoregressive noise), the noise's
+ * spectral density at fd, (1 - rho^2) / (1 - 2 rho cos(wd dt) + rho^2),
+ * where that exceeds 1, else 1 (*rho: the residuals' rho). */
+static double rd_colour_gain(const rd_fit *C, double *rho)
+{
+	*rho = rd_resid_rho(C);
+	if (!(*rho > 0))
+		return 1;
+	double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
+	double g = (1 - *rho * *rho) / (1 - 2 * *rho * c + *rho * *rho);
+	return g > 1 ? g : 1;
+}
+
 /* s^2 (J^T J)^-1, s^2 the residual variance; where the residuals are
- * correlated (filtered or box-averaged sensor noise, a slow wobble) the
- * errors of a decaying sinusoid scale with the noise's spectral density
- * at fd: for lag-1 correlation rho (first-order autoregressive noise), by (1 - rho^2) /
- * (1 - 2 rho cos(wd dt) + rho^2) over white noise of the same variance
- * (whisker(7), RING-DOWN FIT); applied where that exceeds 1. */
+ * correlated (filtered or box-averaged sensor noise, a slow wobble)
+ * widened by rd_colour_gain (whisker(7), RING-DOWN FIT). */
 static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 {
 	int np = C->P.np;
@@ -2628,15 +2631,11 @@ static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 	if (fit_spd_inverse(C->H, np, C->cov))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "ring-down fit: singular covariance");
-	double rho = rd_resid_rho(C);
-	if (rho > 0) {
-		double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
-		double g = (1 - rho * rho) / (1 - 2 * rho * c + rho * rho);
-		if (g > 1) {
-			s2 *= g;
-			C->rho = rho;
-			C->gcorr = g;
-		}
+	double rho, g = rd_colour_gain(C, &rho);
+	if (g > 1) {
+		s2 *= g;
+		C->rho = rho;
+		C->gcorr = g;
 	}
 	for (int j = 0; j < np * np; j++)
 		C->cov[j] *= s2;
@@ -3362,6 +3361,16 @@ static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
 	return st;
 }
 
+/* A fit of y(t) with options o into r, its baseline from the tail_frac
+ * point of the window on (RD_TAIL_FRAC, or RD_TAIL_FRAC_SHORT). */
+static void rd_fit_init(rd_fit *C, const double *t, const double *y, size_t n,
+                        const whisker_rd_opts *o, whisker_rd_fit *r, double tail_frac)
+{
+	memset(C, 0, sizeof *C);
+	C->t = t; C->y = y; C->n = n; C->o = o; C->r = r;
+	C->tail_frac = tail_frac;
+}
+
 static void rd_fit_free(rd_fit *C)
 {
 	free(C->clip);
@@ -3447,11 +3456,10 @@ static whisker_status rd_bootstrap_full(rd_fit *C, const double *lin, int *done)
 		whisker_rd_fit rr;
 		whisker_error e2;
 		double l2[FIT_MAXP * FIT_MAXP];
-		memset(&D, 0, sizeof D);
 		memset(&rr, 0, sizeof rr);
 		whisker_error_clear(&e2);
-		D.t = C->t; D.y = ys; D.n = C->n; D.o = C->o; D.r = &rr; D.seed = C->p;
-		D.tail_frac = C->tail_frac;
+		rd_fit_init(&D, C->t, ys, C->n, C->o, &rr, C->tail_frac);
+		D.seed = C->p;
 		whisker_status s2 = rd_run(&D, l2, &e2);
 		if (s2 == WHISKER_ENOMEM || s2 == WHISKER_EINTERNAL) {
 			rd_fit_free(&D);
@@ -3499,9 +3507,7 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 	st = rd_check_input(t, y, n, err);
 	if (st)
 		return st;
-	memset(&C, 0, sizeof C);
-	C.t = t; C.y = y; C.n = n; C.o = o_in; C.r = r;
-	C.tail_frac = RD_TAIL_FRAC;
+	rd_fit_init(&C, t, y, n, o_in, r, RD_TAIL_FRAC);
 	double lin[FIT_MAXP * FIT_MAXP];
 	st = rd_run(&C, lin, err);
 	/* a first start in the record's last samples: the baseline, taken
@@ -3512,11 +3518,9 @@ whisker_status whisker_fit_ringdown(const double *t, const double *y,
 		rd_fit D;
 		whisker_error e2;
 		whisker_rd_fit rsave = *r;
-		memset(&D, 0, sizeof D);
 		memset(r, 0, sizeof *r);
 		whisker_error_clear(&e2);
-		D.t = t; D.y = y; D.n = n; D.o = o_in; D.r = r;
-		D.tail_frac = RD_TAIL_FRAC_SHORT;
+		rd_fit_init(&D, t, y, n, o_in, r, RD_TAIL_FRAC_SHORT);
 		whisker_status s2 = rd_run(&D, lin, &e2);
 		if (s2 == WHISKER_OK || s2 == WHISKER_ENOMEM || s2 == WHISKER_EINTERNAL) {
 			rd_fit_free(&C);
