@@ -24,7 +24,8 @@ enum { OPT_ARM = CLI_OPT_PROG, OPT_FROM, OPT_TO, OPT_STIFF, OPT_UJ, OPT_UK, OPT_
 static const cli_opt prog_opts[] = {
 	{ "arm", OPT_ARM, CLI_ARG_REQ, "LENGTH", "m", "moment arm of the scale reading (default 0.17)", "Fit options" },
 	{ "from", OPT_FROM, CLI_ARG_REQ, "TIME", "s", "start of the ring-down window (default: the free\n"
-	  "decay from the detected release, after the last contact)", NULL },
+	  "decay from the detected release, after the last contact;\n"
+	  "one inside a hold or before a kick is refused)", NULL },
 	{ "to", OPT_TO, CLI_ARG_REQ, "TIME", "s", "end of the ring-down window (default: the end)", NULL },
 	{ "stiffness", OPT_STIFF, CLI_ARG_REQ, "K", "N m/rad", "static stiffness for J_eff = K/(wd^2+sigma^2)", NULL },
 	{ "u-stiffness", OPT_UK, CLI_ARG_REQ, "U", "N m/rad", "standard uncertainty of --stiffness (or P% of it)", NULL },

@@ -3304,6 +3304,128 @@ static void rd_kick_change(rd_fit *C)
 	*C->r = rsave;
 }
 
+#define RD_HOLD_SPAN 1  /* the hold's change point: later starts within a period, */
+#define RD_HOLD_FS 40   /* below 40 samples a period (of a fitted fd that the     */
+                        /* held samples may have drawn low), ...                  */
+#define RD_HOLD_STEPS 24 /* ... and (checking --from) in at most 24 steps         */
+
+/* The change point between a straight line (a held or ramped shaft, or
+ * the baseline before a kick: its level and slope, fitted on the head
+ * [i0, s); exact for a head of one or two samples) and the free decay
+ * (the model refitted on [s, cut)), over later starts s within
+ * RD_HOLD_SPAN periods of the start, in steps of `step` samples: the
+ * start with the least total residual sum of squares over [i0, cut).
+ * Returns it (i0: none, or the start itself), *gain its drop against the
+ * start's fit in noise variances (s2), or in the later fit's residual
+ * variances where those are larger.  The comparison runs over the decay
+ * and RD_KICK_TAIL decay times after it. */
+static size_t rd_hold_point(const rd_fit *C, size_t step, double s2, double *gain)
+{
+	const rd_prob *P = &C->P;
+	const double *t = C->t, *y = C->y, *p = C->p;
+	*gain = 0;
+	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
+	double tail = RD_KICK_TAIL / (p[PS] * P->dt) + (double)K;
+	size_t cut = tail < (double)(P->i1 - P->i0) ? P->i0 + (size_t)tail : P->i1;
+	if (!(s2 > 0) || cut < P->i0 + RD_MIN_SAMPLES + 1)
+		return P->i0;
+	rd_fit D;
+	whisker_rd_fit rsave = *C->r;
+	if (rd_refit_at(C, P->i0, cut, &D)) {
+		*C->r = rsave;
+		return P->i0;
+	}
+	double f0 = 2 * D.F, best = f0, vb = 0;
+	size_t sb = P->i0;
+	for (size_t s = P->i0 + step; s <= P->i0 + K && s + RD_MIN_SAMPLES <= cut; s += step) {
+		/* the head's line by least squares about its mean time (its
+		 * residual sum grows with s: beyond the best total no later
+		 * start can win) */
+		double n = 0, mt = 0, my = 0, stt = 0, sty = 0, syy = 0;
+		for (size_t i = P->i0; i < s; i++) {
+			n++; mt += t[i]; my += y[i];
+		}
+		mt /= n; my /= n;
+		for (size_t i = P->i0; i < s; i++) {
+			double a = t[i] - mt, b = y[i] - my;
+			stt += a * a; sty += a * b; syy += b * b;
+		}
+		double head = n > 2 && stt > 0 ? fmax(0, syy - sty * sty / stt) : 0;
+		if (head >= best)
+			break;
+		if (rd_refit_at(C, s, cut, &D))
+			continue;
+		if (2 * D.F + head < best) {
+			best = 2 * D.F + head;
+			sb = s;
+			vb = D.P.nobs > (size_t)P->np ? 2 * D.F / (double)(D.P.nobs - (size_t)P->np) : 0;
+		}
+	}
+	*C->r = rsave;
+	/* in noise variances, or the later fit's residual variance where
+	 * that is larger (a model that misses every sample by as much does
+	 * not call for a later start) */
+	*gain = (f0 - best) / fmax(s2, vb);
+	return sb;
+}
+
+/* The line-then-decay change point wins: by 2 ln N + RD_TRIM_GAIN noise
+ * variances (as rd_trim_start). */
+static int rd_hold_wins(const rd_fit *C, double gain)
+{
+	return gain > 2 * log((double)C->P.nobs) + RD_TRIM_GAIN;
+}
+
+/* Below RD_HOLD_FS samples a period the release scan has too few samples
+ * of contact before it to fit its line (a quarter period), and a window
+ * may start a sample or three inside the hold or ramp that a pin or hand
+ * let go: the model then bends through the held samples (fd drawn low by
+ * up to 30 % at zeta 0.2..0.5, where the decay lasts a period or two).
+ * The change point between line and decay (rd_hold_point, at every
+ * sample) moves the start, as for a kick at a poor SNR (rd_kick_change).
+ * Only at a good SNR (rd_poor_snr): within the noise a line through a
+ * stretch of samples is no sign of a hold (a random walk has them, and
+ * its fit from there came back oscillating). */
+static void rd_hold_change(rd_fit *C)
+{
+	const rd_prob *P = &C->P;
+	if (P->expo || isfinite(C->o->t_from) || rd_poor_snr(C) ||
+	    !(2 * M_PI / P->dt < RD_HOLD_FS * fabs(C->p[PW])) || rd_window_clipped(C))
+		return;
+	double gain;
+	size_t sb = rd_hold_point(C, 1, C->noise_w * C->noise_w, &gain);
+	whisker_rd_fit rsave = *C->r;
+	rd_fit B;
+	if (sb > P->i0 && rd_hold_wins(C, gain) && !rd_refit_at(C, sb, P->i1, &B)) {
+		*C = B;
+		if (C->irel < C->P.i0)
+			C->irel = C->P.i0;
+	}
+	*C->r = rsave;
+}
+
+/* A --from inside a hold, a ramp or the baseline before a kick: the
+ * model bends through the straight stretch at the window's head (at
+ * 100 samples a period, --from half a period early gave fd 5.5 standard
+ * errors low, exit 0).  The line-then-decay change point, at every
+ * sampling rate, refuses it and says where the free decay starts. */
+static whisker_status rd_from_check(const rd_fit *C, whisker_error *err)
+{
+	const rd_prob *P = &C->P;
+	if (P->expo || rd_window_clipped(C))
+		return WHISKER_OK;
+	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(C->p[PW]) / P->dt);
+	size_t step = K / RD_HOLD_STEPS ? K / RD_HOLD_STEPS : 1;
+	/* the noise as without --from: over the window's second half */
+	double nz = noise_of(C->y, P->i0 + (P->i1 - P->i0) / 2, P->i1), gain;
+	size_t sb = rd_hold_point(C, step, nz * nz, &gain);
+	if (sb > P->i0 && rd_hold_wins(C, gain))
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "--from %.6g s starts before the free decay: from it to t = %.6g s%s the record is a straight line (a hold, a ramp, or the baseline before a kick: a fit better by %.3g residual variances), not a free decay: set --from at the release",
+		                    C->t[P->i0], C->t[sb], sb + step > P->i0 + K ? " or later" : "", gain);
+	return WHISKER_OK;
+}
+
 /* The fit up to its linearised covariance (in C->cov; also what a
  * replicate of the whole procedure runs, rd_bootstrap_full): window,
  * clipping, the first start, the fit extended back to the release, the
@@ -3323,12 +3445,16 @@ static whisker_status rd_run(rd_fit *C, double *lin, whisker_error *err)
 		st = rd_fit_from(C, C->s0, err);
 		C->late_start = st == WHISKER_ENOSOLUTION && C->P.i1 < C->s0 + RD_MIN_SAMPLES;
 	}
+	if (!st && isfinite(o_in->t_from))
+		st = rd_from_check(C, err);
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_retry_later(C, err);
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_trim_start(C, err);
 	if (!st)
 		rd_kick_change(C);
+	if (!st)
+		rd_hold_change(C);
 	if (!st && !isfinite(o_in->t_from))
 		st = rd_later_check(C, err);
 	if (!st && !isfinite(o_in->t_from))

@@ -107,8 +107,9 @@ ok $? "no hint for a column whose suffix is no unit (t_release): $(cat err.txt)"
 
 # --- --help: an option's unit follows its text, not a wrapped line's middle
 "$F" --help >help.txt
-awk '/^ *--from /{ getline nxt; print $0 "|" nxt }' help.txt >from.txt
-grep -q '(default: the free|' from.txt && grep -q 'last contact) \[s\]$' from.txt
+awk '/^ *--from /{ b = $0; while ((getline nxt) > 0 && nxt !~ /^ *-/) b = b "|" nxt; print b; exit }' help.txt >from.txt
+grep -q '(default: the free|' from.txt && grep -q 'is refused) \[s\]$' from.txt &&
+	! grep -q '\[s\]|' from.txt
 ok $? "whisker-fit --help: --from's unit [s] ends its wrapped help ($(cat from.txt))"
 for p in whisker-design whisker-fit whisker-sim whisker-calib; do
 	# a line of option text ending in a unit, and the text going on below

@@ -10,9 +10,11 @@
 #  - a ramp-hold-release record at zeta 0.46, 9 samples a period, 52 dB,
 #    from an independent closed-form generator (tests/data): the window
 #    started a period early, inside the hold, and gave fd 19 +- 3 Hz
-#    (truth 52.8), sigma 24 +- 35 1/s, exit 0; a sigma known to no better
-#    than half its value is now refused at every SNR, and --from at the
-#    release fits;
+#    (truth 52.8), sigma 24 +- 35 1/s, exit 0; the held-line change point
+#    now starts it at the release (and a sigma known to no better than
+#    half its value is refused at every SNR: a record that ends within a
+#    decay time);
+#  - holds let go at rest at 10 samples a period (whisker-gen);
 #  - a long hold released shortly before the record ends;
 #  - a record quantised above its noise (a coarse ADC).
 . "$WHISKER_TOP/tests/cli/lib.sh"
@@ -48,11 +50,48 @@ done <<'LIST'
 LIST
 
 D="$WHISKER_TOP/tests/data/hold-z046-552hz.csv"
-expect_fail 1 "the decay is not determined" "a window that starts inside a hold (zeta 0.46, 52 dB): refused" -- \
-	"$F" impulse --medium air --warnings none "$D"
+"$F" impulse --medium air --warnings none "$D" >o.csv
+ok $? "a window that started inside a hold (zeta 0.46, 9 samples a period, 52 dB): fits"
+ok_fit_within o.csv 169.7229609 52.78283168 3.29 "  "
+t=$(csv_get o.csv t_from)
+awk -v t="$t" 'BEGIN { exit !(t > 0.1828789072 && t < 0.1828789072 + 1 / 533.5) }'
+ok $? "  the window starts at the first sample after the release ($t s; release at 0.18288 s)"
 "$F" impulse --medium air --warnings none --from 0.1838 "$D" >o.csv
 ok $? "  --from at its release: fits"
 ok_fit_within o.csv 169.7229609 52.78283168 3.29 "  "
+
+# a sigma known to no better than half its value: a kick whose record
+# ends 0.7 decay times after it (56 dB, independent generator) is refused
+D3="$WHISKER_TOP/tests/data/kick-ends-early.csv"
+expect_fail 1 "the decay is not determined" "a record that ends 0.7 decay times after the kick: refused" -- \
+	"$F" impulse --medium air --warnings none "$D3"
+grep -q "it ends within a decay time" "$T/err"
+ok $? "  the refusal names the likely causes"
+
+# holds let go at rest at 10 samples a period, zeta 0.45..0.5, 40 dB:
+# the window started a sample or three inside the hold, the model bent
+# through the held samples, and fd came out 5..16 standard errors low
+# with exit 0 (W10 only); a change point between the held line and the
+# decay (refitted from each later start within a period) moves the start
+while read -r fs n zeta ramp th seed; do
+	"$G" protocol fs="$fs" n="$n" fn=50 zeta="$zeta" snr=40 hold=0.01 contacts=1 t_start=0.05 \
+		t_ramp="$ramp" t_hold="$th" offset=0.002 drift=0.001 seed="$seed" >h.csv
+	"$F" impulse --medium air --warnings none h.csv >o.csv
+	ok $? "a hold let go at rest, $fs Hz for a 50 Hz mode, zeta $zeta (seed $seed): fits"
+	ok_fit_within o.csv "$(gen_truth h.csv sigma)" "$(gen_truth h.csv fd)" 3.29 "  "
+	t=$(csv_get o.csv t_from)
+	awk -v t="$t" -v r="$(gen_truth h.csv t)" -v fs="$fs" 'BEGIN { exit !(t > r - 1.01 / fs && t < r + 2.01 / fs) }'
+	ok $? "  the window starts within a sample of the release ($t s; release at $(gen_truth h.csv t) s)"
+done <<'LIST'
+514.28 154 0.475 0.0374 0.00454 4
+476.6735 143 0.5 0.01944 0.0095 14
+483.1933 144 0.463 0.0224 0.01398 29
+499.4298 149 0.446 0.02698 0.0117 40
+475.5635 142 0.448 0.06222 0.00858 47
+499.6533 149 0.496 0.05082 0.01568 60
+492.7487 147 0.282 0.02992 0.00926 5
+498.0046 149 0.292 0.05128 0.01476 33
+LIST
 
 # a window the optimiser cannot fit (16 dB, zeta 0.3, 11 samples a
 # period, independent generator): a refusal that says what to do (it
@@ -103,3 +142,29 @@ ok $? "the same in mV at 20 kHz: fits"
 ok_fit_within o.csv "$(gen_truth m.csv sigma)" "$(gen_truth m.csv fd)" 3.29 "  "
 
 done_testing
+
+# --from inside a hold or in the baseline before a kick: the model bent
+# through the straight stretch at the window's head, exit 0 (100 samples
+# a period, zeta 0.02, 40 dB: --from 10 samples before a kick gave fd 4.8
+# standard errors low, half a period into a hold fd 5.5 low); now refused,
+# with where the free decay starts; --from at the release still fits
+"$G" protocol fs=5000 n=8000 fn=48 zeta=0.02 snr=40 hold=0.01 contacts=1 t_start=0.1 t_ramp=0.05 t_hold=0.3 seed=2 >fh.csv
+"$G" impulse fs=5000 n=6000 fn=48 zeta=0.02 snr=40 t_pre=0.1 seed=4 >fk.csv
+while read -r file from at what; do
+	expect_fail 1 "starts before the free decay" "--from $from, $what: refused" -- \
+		"$F" impulse --medium air --warnings none --from "$from" "$file"
+	t=$(sed -n 's/.* to t = \([0-9.e+-]*\) s.*/\1/p' "$T/err")
+	awk -v t="$t" -v a="$at" 'BEGIN { exit !(t >= a - 0.001 && t <= a + 0.001) }'
+	ok $? "  the message puts the free decay's start at $t s (truth $at s)"
+done <<'LIST'
+fh.csv 0.44 0.45 half a period into a hold
+fh.csv 0.448 0.45 10 samples into a hold
+fk.csv 0.09 0.1 half a period before a kick
+fk.csv 0.098 0.1 10 samples before a kick
+LIST
+for file in fh.csv fk.csv; do
+	r=$(gen_truth "$file" t)
+	"$F" impulse --medium air --warnings none --from "$(awk -v r="$r" 'BEGIN { print r + 0.0002 }')" "$file" >o.csv
+	ok $? "--from a sample after the release ($file): fits"
+	ok_fit_within o.csv "$(gen_truth "$file" sigma)" "$(gen_truth "$file" fd)" 3.29 "  "
+done
