@@ -20,7 +20,7 @@ static const cli_opt prog_opts[] = {
 	{ "voltage-column", OPT_VOLT, CLI_ARG_REQ, "COL", NULL, "voltage column (default v or voltage)", NULL },
 	{ "speed-column", OPT_SPEEDC, CLI_ARG_REQ, "COL", NULL, "tow speed column (default U, speed or velocity)", NULL },
 	{ "time-column", OPT_TIMEC, CLI_ARG_REQ, "COL", NULL, "time column (default t or time)", NULL },
-	{ "bench", OPT_BENCH, CLI_ARG_REQ, "FILE", NULL, "tow: fit this bench log too (C for theta and cd_eff)", "Tow options" },
+	{ "bench", OPT_BENCH, CLI_ARG_REQ, "FILE", NULL, "tow: fit this bench log too (C for theta and cd_eff;\nor --calibration-file, or --calibration)", "Tow options" },
 	{ "calibration-file", OPT_CALF, CLI_ARG_REQ, "CAL", NULL, "tow: take C from this calibration record", NULL },
 	{ "window", OPT_WINDOW, CLI_ARG_REQ, "TIME", "s", "raw record: slope window of the steady-run rule (0.5)", NULL },
 	{ "accel-max", OPT_ACCEL, CLI_ARG_REQ, "A", "m/s2", "raw record: largest |dU/dt| of a steady run (0.02)", NULL },
@@ -28,10 +28,10 @@ static const cli_opt prog_opts[] = {
 	{ "trim", OPT_TRIM, CLI_ARG_REQ, "F", "1", "raw record: fraction dropped at each end of a run (0.2)", NULL },
 	{ "unweighted", OPT_UNWEIGHTED, CLI_ARG_NONE, NULL, NULL, "no repeatability weights", NULL },
 	{ "plot", OPT_PLOT, CLI_ARG_REQ, "FILE", NULL, "bench, tow: draw data, fit and residuals into FILE (.png, .svg)", NULL },
-	{ "noise", OPT_NOISE, CLI_ARG_REQ, "V", "V", "reading noise SD of one sample (default: --noise-file, else\nthe record's noise, else its s_tow)", "Apply and report options" },
+	{ "noise", OPT_NOISE, CLI_ARG_REQ, "V", "V", "reading noise SD of one sample (or --noise-file; default:\nthe record's noise, else its s_tow)", "Apply and report options" },
 	{ "noise-file", OPT_NOISEF, CLI_ARG_REQ, "FILE", NULL, "the noise SD of this still-water record (t, v)", NULL },
 	{ "coverage", OPT_COVER, CLI_ARG_REQ, "K", "1", "report: resolution = K x noise when no --resolution (2)", NULL },
-	{ "threshold", OPT_THRESH, CLI_ARG_REQ, "SPEED", "m/s", "apply: flag |U| below SPEED (default sqrt(resolution/a))", NULL },
+	{ "threshold", OPT_THRESH, CLI_ARG_REQ, "SPEED", "m/s", "apply: flag |U| below SPEED (or --resolution: sqrt(dv/a))", NULL },
 	{ "lowpass", OPT_LOWPASS, CLI_ARG_REQ, "FC", "Hz", "apply: Butterworth low-pass at FC (zero-phase on files)", NULL },
 	{ "lowpass-order", OPT_ORDER, CLI_ARG_REQ, "N", NULL, "apply: order of the low-pass (2)", NULL },
 	{ "causal", OPT_CAUSAL, CLI_ARG_NONE, NULL, NULL, "apply: causal low-pass on files too (always on standard input)", NULL },
@@ -163,6 +163,26 @@ static const struct { int key; unsigned in; } opt_scope[] = {
 	{ OPT_CAUSAL, SC_A }, { OPT_RATE, SC_A }, { OPT_LINEBUF, SC_A }, { OPT_AT, SC_R },
 };
 
+/* The options a subcommand's SYNOPSIS shows as alternatives (a | b):
+ * each is a source of the same number, so two given together are an
+ * error, not one of them silently dropped.  Names of the program's own
+ * options or of design parameters (--calibration, --resolution).  In
+ * report, --resolution sets the threshold and the noise sets u_U: not
+ * alternatives there. */
+static const struct { unsigned in; const char *a, *b; } opt_excl[] = {
+	{ SC_T, "bench", "calibration-file" }, { SC_T, "bench", "calibration" },
+	{ SC_T, "calibration-file", "calibration" }, { SC_A, "threshold", "resolution" },
+	{ SC_A | SC_R, "noise", "noise-file" },
+};
+
+static int given(const options *o, const char *name)
+{
+	for (size_t j = 0; prog_opts[j].name; j++)
+		if (!strcmp(prog_opts[j].name, name))
+			return !!(o->given & (1u << (prog_opts[j].key - CLI_OPT_PROG)));
+	return cli_given(&o->c, name);
+}
+
 static whisker_status check_scope(options *o)
 {
 	const char *const *names = subcommands; /* in the order of SC_* */
@@ -170,6 +190,10 @@ static whisker_status check_scope(options *o)
 	for (unsigned i = 0; i < 4; i++)
 		if (!strcmp(o->cmd, names[i]))
 			sc = 1u << i;
+	for (size_t k = 0; k < sizeof opt_excl / sizeof opt_excl[0]; k++)
+		if ((opt_excl[k].in & sc) && given(o, opt_excl[k].a) && given(o, opt_excl[k].b))
+			return cli_bad(&o->c, "--%s and --%s are alternatives: give one",
+			               opt_excl[k].a, opt_excl[k].b);
 	for (size_t k = 0; k < sizeof opt_scope / sizeof opt_scope[0]; k++) {
 		int key = opt_scope[k].key;
 		if (!(o->given & (1u << (key - CLI_OPT_PROG))) || (opt_scope[k].in & sc))
@@ -215,8 +239,6 @@ static int parse_options(int argc, char **argv, options *o)
 	         !c->preset && !cli_given(c, "follicle-length"))
 		st = cli_bad(c, "%s needs the follicle length l of C = slope/l: --follicle-length or --preset",
 		             strcmp(o->cmd, "bench") ? "a calibration constant C" : "bench");
-	else if (o->bench && o->calf)
-		st = cli_bad(c, "give --bench or --calibration-file, not both");
 	else
 		st = check_scope(o);
 	return st ? cli_usage_fail(c, &c->err) : -1;

@@ -117,9 +117,12 @@ is_rel "$(csv_get rn.csv resolution)" "$(awk -v s="$sd" 'BEGIN { printf "%.17g",
 for k in linearity hysteresis repeatability; do
 	is_rel "$(csv_get rn.csv $k)" "$(csv_get cal.csv $k)" 1e-15 "report: $k = the record's ($(csv_get cal.csv $k) %)"
 done
-# --noise wins over --noise-file, as in apply (report used the file's)
-"$C" report --noise 1e-5 --noise-file "$DATA/still-ef10.csv" cal.csv >rb.csv 2>/dev/null
-is_rel "$(csv_get rb.csv resolution)" 2e-5 1e-12 "report: --noise given with --noise-file wins (resolution 2 x 1e-5)"
+# --noise and --noise-file are alternatives (one was silently dropped)
+expect_fail 64 "--noise and --noise-file are alternatives: give one" "report: --noise with --noise-file" -- \
+	"$C" report --noise 1e-5 --noise-file "$DATA/still-ef10.csv" cal.csv
+# --resolution (the threshold) and --noise (u_U) are not: both are used
+"$C" report --resolution 1e-4 --noise 1e-5 cal.csv >rb.csv 2>/dev/null
+is_eq "$(csv_get rb.csv resolution),$(csv_get rb.csv noise)" "0.0001,1e-05" "report: --resolution sets dv, --noise the noise of u_U"
 
 # --- plots ---------------------------------------------------------------
 if command -v gnuplot >/dev/null 2>&1; then
@@ -165,6 +168,19 @@ expect_fail 64 "--at does nothing in tow (it applies to report)" "tow --at" -- "
 expect_fail 64 "--window does nothing in apply (it applies to tow)" "apply --window" -- "$C" apply --window 3 cal.csv exact.csv
 expect_fail 64 "--bench does nothing in report" "report --bench" -- "$C" report --noise 1e-5 --bench "$DATA/bench-ef10.csv" cal.csv
 expect_fail 64 "--coverage does nothing in apply" "apply --coverage" -- "$C" apply --coverage 3 cal.csv exact.csv
+# options shown as alternatives (a | b) in a SYNOPSIS: both given is an
+# error, not one of them silently dropped (tow used the bench C)
+for alt in "--bench $DATA/bench-ef10.csv --calibration 25:--bench and --calibration" \
+	"--bench $DATA/bench-ef10.csv --calibration-file cal.csv:--bench and --calibration-file" \
+	"--calibration-file cal.csv --calibration 25:--calibration-file and --calibration"; do
+	expect_fail 64 "${alt#*:} are alternatives: give one" "tow ${alt%%:*}" -- "$C" tow --preset EF10 ${alt%%:*} "$DATA/tow-ef10.csv"
+done
+expect_fail 64 "--threshold and --resolution are alternatives: give one" "apply --threshold --resolution" -- \
+	"$C" apply --threshold 0.3 --resolution 4e-5 cal.csv exact.csv
+expect_fail 64 "--noise and --noise-file are alternatives: give one" "apply --noise --noise-file" -- \
+	"$C" apply --noise 1e-5 --noise-file "$DATA/still-ef10.csv" cal.csv exact.csv
+grep -qF "(try 'whisker-calib --help')" err
+ok $? "with the usual help suffix"
 # tow with two logs writes two rows; apply and report took the first in silence
 "$C" tow --preset EF10 --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv" "$DATA/tow-ef10.csv" -o cal2.csv 2>/dev/null
 expect_fail 65 "more than one calibration row" "report: a record of two calibrations" -- "$C" report --noise 1e-5 cal2.csv
