@@ -955,6 +955,9 @@ typedef struct {
 	whisker_n_src *src;     /* where each row came from              */
 	size_t m, cap;
 	size_t skipped;         /* rows skipped (skip_bad)               */
+	long skipped_line[3];   /* WHISKER_LOG_SKIPPED_LINES: of the last
+	                         * file read, the lines of its first
+	                         * skipped rows                            */
 } whisker_n_table;
 whisker_status whisker_n_table_read(whisker_n_table *t, const char *path,
                                     double D, double h, int skip_bad,
@@ -1074,6 +1077,7 @@ typedef struct {
 void whisker_log_defaults(whisker_log_opts *o);
 
 /* A log read whole (or, from a stream, its header and counts). */
+#define WHISKER_LOG_SKIPPED_LINES 3 /* skipped rows located in a log */
 typedef struct whisker_log {
 	size_t n;              /* samples (rows kept)                              */
 	size_t ncols;          /* = the number of specs                            */
@@ -1087,6 +1091,8 @@ typedef struct whisker_log {
 	long header_line;
 	char path[256];        /* as given, "<stdin>" for NULL or "-"              */
 	unsigned long unit_given; /* bit j: spec j's header named a unit (t[ms]) */
+	long skipped_line[WHISKER_LOG_SKIPPED_LINES]; /* file lines of the first
+	                        * skipped rows (min(skipped, 3) of them)         */
 } whisker_log;
 
 /* Read path (NULL or "-": standard input) into out (zeroed first, freed on

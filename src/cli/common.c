@@ -84,8 +84,13 @@ int cli_fail(cli *c, whisker_status st, const whisker_error *err)
 	}
 	if (err) {
 		whisker_error_format(err, buf, sizeof buf);
-		/* a message about a parameter given as an option: --NAME: ... */
-		fprintf(stderr, "%s: %s%s%s\n", c->prog, err->param && !err->file[0] ? "--" : "", buf, done);
+		/* a message about a parameter given as an option: --NAME: ...;
+		 * a usage error found by the library gets the usual hint */
+		int usage = st == WHISKER_EUSAGE && !err->file[0] && !rows;
+		fprintf(stderr, "%s: %s%s%s", c->prog, err->param && !err->file[0] ? "--" : "", buf, done);
+		if (usage)
+			fprintf(stderr, " (try '%s --help')", c->prog);
+		fputc('\n', stderr);
 	} else {
 		fprintf(stderr, "%s: %s%s\n", c->prog, whisker_strerror(st), done);
 	}
@@ -120,6 +125,24 @@ whisker_status cli_open_output(cli *c, size_t n, const char *const *names,
 	return whisker_writer_header(c->w, n, names, err);
 }
 
+void cli_skipped(cli *c, const char *path, size_t n, const long *lines)
+{
+	int f = c->nskip - 1;
+	c->skipped += (long)n;
+	if (!n)
+		return;
+	if (f < 0 || strcmp(c->skip[f].path, path)) {
+		if (c->nskip == (int)(sizeof c->skip / sizeof c->skip[0]))
+			return; /* counted; cli_finish says "in other files" */
+		f = c->nskip++;
+		memset(&c->skip[f], 0, sizeof c->skip[f]);
+		snprintf(c->skip[f].path, sizeof c->skip[f].path, "%s", path);
+	}
+	for (size_t i = 0; i < n && c->skip[f].n + (long)i < WHISKER_LOG_SKIPPED_LINES; i++)
+		c->skip[f].line[c->skip[f].n + i] = lines && i < WHISKER_LOG_SKIPPED_LINES ? lines[i] : 0;
+	c->skip[f].n += (long)n;
+}
+
 int cli_finish(cli *c, whisker_status st, const whisker_error *err)
 {
 	whisker_error e2;
@@ -133,8 +156,27 @@ int cli_finish(cli *c, whisker_status st, const whisker_error *err)
 		if (st != WHISKER_OK)
 			return cli_fail(c, st, &e2);
 	}
-	if (c->skipped)
-		cli_errorf(c, "skipped %ld bad row%s", c->skipped, c->skipped == 1 ? "" : "s");
+	if (c->skipped) {
+		/* "skipped 5 bad rows: a.csv lines 3, 8, 9 and 1 more; b.csv line 4" */
+		char buf[1400];
+		size_t n = 0;
+		long named = 0;
+#define ADD(...) do { if (n < sizeof buf) { int k_ = snprintf(buf + n, sizeof buf - n, __VA_ARGS__); if (k_ > 0) n += (size_t)k_; } } while (0)
+		ADD("skipped %ld bad row%s", c->skipped, c->skipped == 1 ? "" : "s");
+		for (int f = 0; f < c->nskip; f++) {
+			long shown = c->skip[f].n < WHISKER_LOG_SKIPPED_LINES ? c->skip[f].n : WHISKER_LOG_SKIPPED_LINES;
+			ADD("%s%s", f ? "; " : ": ", c->skip[f].path);
+			for (long i = 0; i < shown && c->skip[f].line[i] > 0; i++)
+				ADD("%s%ld", i ? ", " : shown > 1 ? " lines " : " line ", c->skip[f].line[i]);
+			if (c->skip[f].n > shown)
+				ADD(" and %ld more", c->skip[f].n - shown);
+			named += c->skip[f].n;
+		}
+		if (named && c->skipped > named)
+			ADD("; %ld in other files", c->skipped - named);
+#undef ADD
+		cli_errorf(c, "%s", buf);
+	}
 	whisker_units_free();
 	return 0;
 }

@@ -50,7 +50,12 @@ typedef struct cli {
 	int precision;          /* 0: shortest round trip */
 	int strict;             /* warnings are fatal */
 	int skip_bad;           /* --skip-bad-rows */
-	long skipped;           /* rows skipped */
+	long skipped;           /* rows skipped (cli_skipped) */
+	struct {                /* where: the first files, lines          */
+		char path[256];
+		long n, line[WHISKER_LOG_SKIPPED_LINES];
+	} skip[4];
+	int nskip;
 	int hide_header;        /* csv/tsv: no header line (later shards) */
 	int units;              /* --units: headers as fn[Hz] */
 	const char *columns;    /* --columns LIST */
@@ -100,8 +105,12 @@ int cli_warnings(const cli *c, const whisker_warnings *w, const char *where);
 /* Open the output (-o or standard output) and write the header. */
 whisker_status cli_open_output(cli *c, size_t n, const char *const *names,
                                whisker_error *err);
+/* --skip-bad-rows: n rows of path skipped, the first at lines (up to
+ * WHISKER_LOG_SKIPPED_LINES of them; NULL: not known); cli_finish names
+ * them. */
+void cli_skipped(cli *c, const char *path, size_t n, const long *lines);
 /* Close the output, committing it when st is WHISKER_OK; returns the exit
- * code (printing any error). */
+ * code (printing any error and the skipped rows). */
 int cli_finish(cli *c, whisker_status st, const whisker_error *err);
 
 #endif

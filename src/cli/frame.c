@@ -554,6 +554,13 @@ static int stdout_status(const cli *c)
 	return whisker_exit_code(WHISKER_EIO);
 }
 
+/* A separate argument that is an option (--name, -x), not a value: "-"
+ * (standard input) and negative numbers (-0.1, -.5, -3mm) are values. */
+static int looks_like_option(const char *a)
+{
+	return a[0] == '-' && ((a[1] == '-' && a[2]) || isalpha((unsigned char)a[1]));
+}
+
 int cli_parse(cli *c, const cli_program *p, void *ctx, int argc, char **argv)
 {
 	static struct option all[MAX_OPTS];
@@ -592,6 +599,12 @@ int cli_parse(cli *c, const cli_program *p, void *ctx, int argc, char **argv)
 		}
 		if (opt == ':') {
 			cli_bad(c, "option %s needs a value", argv[optind - 1]);
+			return cli_usage_fail(c, &c->err);
+		}
+		if (optarg && optind >= 2 && optarg == argv[optind - 1] && looks_like_option(optarg)) {
+			/* "--step --duration 1": the next word is an option, not
+			 * the value (a negative number, -0.1, is a value) */
+			cli_bad(c, "option %s needs a value (\"%s\" is an option)", argv[optind - 2], optarg);
 			return cli_usage_fail(c, &c->err);
 		}
 		if (opt == 'o')

@@ -564,7 +564,8 @@ static whisker_status batch_file(cli *c, cli_layout *L, const cli_batch *B, void
 			if (st == WHISKER_EUSAGE)
 				st = fail_at(err, WHISKER_EDATA, csv);
 			if (st == WHISKER_EDATA && c->skip_bad) {
-				c->skipped++;
+				long line = whisker_csv_line(csv);
+				cli_skipped(c, whisker_csv_path(csv), 1, &line);
 				st = WHISKER_OK;
 				continue;
 			}

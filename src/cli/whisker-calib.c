@@ -239,8 +239,18 @@ static int parse_options(int argc, char **argv, options *o)
 	         !c->preset && !cli_given(c, "follicle-length"))
 		st = cli_bad(c, "%s needs the follicle length l of C = slope/l: --follicle-length or --preset",
 		             strcmp(o->cmd, "bench") ? "a calibration constant C" : "bench");
+	else if (!strcmp(o->cmd, "report") && o->noise == 0)
+		st = cli_bad(c, "--noise must be positive in report (the resolution is --coverage times it), not 0");
 	else
 		st = check_scope(o);
+	if (!st && isfinite(o->lowpass) && isfinite(o->rate)) {
+		/* the filter from the options alone: its error is theirs, not a
+		 * file line's */
+		whisker_lowpass lp;
+		whisker_error e;
+		if (whisker_lowpass_design(&lp, o->order, o->lowpass, o->rate, &e))
+			st = cli_bad(c, "--lowpass with --sample-rate: %s", e.msg);
+	}
 	return st ? cli_usage_fail(c, &c->err) : -1;
 }
 
@@ -262,7 +272,7 @@ static whisker_status read_log(options *o, const char *path, const whisker_log_c
 	lo.time_check = WHISKER_LOG_TIME_INCREASING;
 	whisker_status st = whisker_log_read(path, spec, n, &lo, log, err);
 	if (!st)
-		o->c.skipped += (long)log->skipped;
+		cli_skipped(&o->c, log->path, log->skipped, log->skipped_line);
 	return st;
 }
 
@@ -592,7 +602,7 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 		}
 		st = emit(o, L, li->path, inv, &r, vf, err);
 	}
-	o->c.skipped += (long)li->skipped;
+	cli_skipped(&o->c, li->path, li->skipped, li->skipped_line);
 	whisker_log_close(s);
 	return st;
 }

@@ -201,7 +201,7 @@ static whisker_status read_log(options *o, const char *path, const whisker_log_c
 	if (!st) {
 		k->n = k->log.n;
 		k->path = k->log.path;
-		o->c.skipped += (long)k->log.skipped;
+		cli_skipped(&o->c, k->log.path, k->log.skipped, k->log.skipped_line);
 	}
 	return st;
 }
@@ -627,9 +627,11 @@ static int run_n(options *o)
 		return cli_fail(&o->c, st, &err);
 	if ((rc = cli_check_given(&o->c, &d)))
 		return rc;
-	for (int i = 0; i < nf && !st; i++)
+	for (int i = 0; i < nf && !st; i++) {
+		size_t before = t.skipped;
 		st = whisker_n_table_read(&t, files[i], d.geom.D, d.geom.h, o->c.skip_bad, &err);
-	o->c.skipped += (long)t.skipped;
+		cli_skipped(&o->c, strcmp(files[i], "-") ? files[i] : "<stdin>", t.skipped - before, t.skipped_line);
+	}
 	size_t m = t.m;
 	double *nk = NULL, *nb = NULL, *kv = NULL;
 	whisker_n_fit f;

@@ -135,13 +135,17 @@ static const struct { int key; const char *name, *unit; size_t off; int rule; } 
 };
 #undef N
 
-/* forcings with values: fields and their units (ranges: the library) */
-static const struct { int key; whisker_force_kind kind; const char *name, *units[3]; int nmin, nmax; } forcings[] = {
-	{ OPT_STEP, WHISKER_FORCE_STEP, "step", { "N" }, 1, 1 },
-	{ OPT_IMPULSE, WHISKER_FORCE_IMPULSE, "impulse", { "N m s" }, 1, 1 },
-	{ OPT_PULSE, WHISKER_FORCE_PULSE, "pulse", { "N", "s", "s" }, 2, 3 },
-	{ OPT_SINE, WHISKER_FORCE_SINE, "sine", { "N", "Hz" }, 2, 2 },
-	{ OPT_CHIRP, WHISKER_FORCE_CHIRP, "chirp", { "N", "Hz", "Hz" }, 3, 3 },
+/* forcings with values: fields, their units and the names of those that
+ * must be positive, checked here so that the message names the option
+ * (the library checks them again for its other callers) */
+static const struct {
+	int key; whisker_force_kind kind; const char *name, *units[3]; int nmin, nmax; const char *pos[3];
+} forcings[] = {
+	{ OPT_STEP, WHISKER_FORCE_STEP, "step", { "N" }, 1, 1, { NULL } },
+	{ OPT_IMPULSE, WHISKER_FORCE_IMPULSE, "impulse", { "N m s" }, 1, 1, { NULL } },
+	{ OPT_PULSE, WHISKER_FORCE_PULSE, "pulse", { "N", "s", "s" }, 2, 3, { NULL, "width" } },
+	{ OPT_SINE, WHISKER_FORCE_SINE, "sine", { "N", "Hz" }, 2, 2, { NULL, "frequency" } },
+	{ OPT_CHIRP, WHISKER_FORCE_CHIRP, "chirp", { "N", "Hz", "Hz" }, 3, 3, { NULL, "start frequency", "stop frequency" } },
 };
 
 static whisker_status option(cli *c, void *ctx, int key, const char *arg)
@@ -160,6 +164,10 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 			return st;
 		if (tail && (key != OPT_CHIRP || (strcasecmp(tail, "log") && strcasecmp(tail, "lin"))))
 			return cli_bad(c, "--%s: \"%s\": unexpected field \"%s\"", forcings[i].name, arg, tail);
+		for (int k = 0; k < 3; k++)
+			if (forcings[i].pos[k] && !isnan(v[k]) && !(v[k] > 0))
+				return cli_bad(c, "--%s: \"%s\": the %s must be positive", forcings[i].name, arg,
+				               forcings[i].pos[k]);
 		o->f.F0 = o->f.P = v[0];
 		o->f.width = v[1];
 		o->f.start = key == OPT_PULSE && isnan(v[2]) ? 0 : v[2];
@@ -305,7 +313,7 @@ static whisker_status read_record(options *o, whisker_error *err)
 	lo.ngroups = flow || o->vcol ? 0 : 1;
 	if ((st = whisker_log_read(o->rec_path, cols, flow || o->vcol ? 2 : 3, &lo, &o->log, err)))
 		return st;
-	o->c.skipped += (long)o->log.skipped;
+	cli_skipped(&o->c, o->log.path, o->log.skipped, o->log.skipped_line);
 	if (o->log.n < 2)
 		return whisker_fail(err, WHISKER_EDATA, o->log.path, 0, NULL, "a record needs at least 2 samples");
 	o->f.t = o->log.col[0];

@@ -244,6 +244,8 @@ whisker_status whisker_n_table_read(whisker_n_table *t, const char *path, double
 		t->m++;
 	}
 	t->skipped += li->skipped;
+	_Static_assert(sizeof t->skipped_line == sizeof li->skipped_line, "skipped_line sizes");
+	memcpy(t->skipped_line, li->skipped_line, sizeof t->skipped_line);
 	whisker_log_close(ls);
 	return st;
 }

@@ -351,6 +351,8 @@ whisker_status whisker_log_next(whisker_log_stream *s, int *got,
 			break;
 		st = cells(s, values, err);
 		if (st == WHISKER_EDATA && s->o.skip_bad_rows) {
+			if (s->info.skipped < WHISKER_LOG_SKIPPED_LINES)
+				s->info.skipped_line[s->info.skipped] = whisker_csv_line(s->csv);
 			s->info.skipped++;
 			continue;
 		}
@@ -496,6 +498,7 @@ whisker_status whisker_log_read(const char *path, const whisker_log_col *cols,
 	if (st)
 		goto fail;
 	out->skipped = s->info.skipped;
+	memcpy(out->skipped_line, s->info.skipped_line, sizeof out->skipped_line);
 	/* the arrays of header facts are out's now */
 	s->info.column = NULL;
 	s->info.header = NULL;

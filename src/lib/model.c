@@ -205,7 +205,9 @@ static whisker_status lumped(const whisker_design *dsg, int checked, double *k1,
 	if (!isfinite(*J) || !(*J > 0))
 		return out_of_range(dsg, "J", err);
 	if (!(*K > 0))
-		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "total stiffness K must be positive");
+		return whisker_fail_param(err, WHISKER_EUSAGE, "k1", "the total stiffness K = k1 + k2 l^2 must be "
+		                          "positive, got %g N m/rad with sensor-stiffness k2 = %g N/m",
+		                          *K, dsg->sens.k2);
 	return WHISKER_OK;
 }
 

@@ -165,6 +165,7 @@ struct run {
 	double qdrag;       /* 0.5 rho cd */
 	long seg;           /* record segment: t[seg] <= t < t[seg+1]; -1 before */
 	int on;             /* step or pulse active on this interval          */
+	int max_step_given; /* the caller set max_step (for a failure's hint) */
 	int neq;            /* 2, or 3 with the shedding phase                */
 	double kc, cc;      /* contact stiffness and damping                  */
 	double chirp_k;     /* chirp: (f1 - f0)/T, or ln(f1/f0)/T             */
@@ -482,7 +483,7 @@ static void cv_errh(int code, const char *module, const char *function,
 	snprintf(c->msg, sizeof c->msg, "%s", msg ? msg : "");
 }
 
-static whisker_status cv_fail(whisker_error *err, const struct cv *c,
+static whisker_status cv_fail(whisker_error *err, const struct cv *c, const struct run *r,
                               const char *call, int flag, double t)
 {
 	char *name = CVodeGetReturnFlagName(flag);
@@ -492,13 +493,20 @@ static whisker_status cv_fail(whisker_error *err, const struct cv *c,
 	snprintf(m, sizeof m, "%s", c->msg);
 	while (n > 0 && (m[n - 1] == '\n' || m[n - 1] == ' ' || m[n - 1] == '.'))
 		m[--n] = 0;
-	/* what to try, after what CVODE says */
-	const char *hint = flag == CV_TOO_MUCH_WORK ?
-	                   "; the run needs more steps than allowed: is a record's time column in ms "
-	                   "(write t[ms] in its header)? a shorter --duration or --method bdf may help" :
-	                   flag == CV_CONV_FAILURE || flag == CV_ERR_FAILURE ?
-	                   "; the forcing jumps or the solution runs away: check the record's values "
-	                   "and their units, or try a smaller --max-step or --method bdf" : "";
+	/* what to try, after what CVODE says: a record's time unit only when
+	 * there is a record, the caller's max step when one was set */
+	char hint[256] = "", step[64] = "";
+	int rec = is_record(r->f->kind);
+	if (r->max_step_given && r->o->max_step > 0)
+		snprintf(step, sizeof step, ", a larger --max-step (%g s given)", r->o->max_step);
+	if (flag == CV_TOO_MUCH_WORK)
+		snprintf(hint, sizeof hint, "; the run needs more steps than allowed: %sa shorter --duration%s "
+		         "or --method bdf may help", rec ? "is the record's time column in ms (write t[ms] "
+		         "in its header)? " : "", step);
+	else if (flag == CV_CONV_FAILURE || flag == CV_ERR_FAILURE)
+		snprintf(hint, sizeof hint, "; the forcing jumps or the solution runs away: %s"
+		         "try a smaller --max-step or --method bdf", rec ? "check the record's values "
+		         "and their units, or " : "");
 	whisker_status st = whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 	                                 "CVODE %s failed at t = %.9g s: %s%s%.120s%s", call, t,
 	                                 name ? name : "unknown flag", n ? ": " : "", m, hint);
@@ -542,7 +550,7 @@ static void cv_free(struct cv *c)
 		SUNContext_Free(&c->ctx);
 }
 
-#define CK(call, what) do { int fl_ = (call); if (fl_ < 0) { st = cv_fail(err, &c, what, fl_, tcur); goto done; } } while (0)
+#define CK(call, what) do { int fl_ = (call); if (fl_ < 0) { st = cv_fail(err, &c, r, what, fl_, tcur); goto done; } } while (0)
 
 static whisker_status run_cvode(struct run *r, const double *y0, double atol,
                                 const outclock *oc0, whisker_sim_sink sink,
@@ -635,7 +643,7 @@ static whisker_status run_cvode(struct run *r, const double *y0, double atol,
 			if (fl < 0) {
 				sunrealtype tt;
 				tcur = CVodeGetCurrentTime(c.mem, &tt) == CV_SUCCESS ? tt : tcur;
-				st = cv_fail(err, &c, "CVode", fl, tcur);
+				st = cv_fail(err, &c, r, "CVode", fl, tcur);
 				goto done;
 			}
 			tcur = tret;
@@ -985,6 +993,7 @@ static whisker_status simulate(const whisker_sim_model *m,
 	r.m = *m;
 	r.f = f;
 	r.o = &oo;
+	r.max_step_given = !isnan(o->max_step);
 	r.seg = -1;
 	r.qdrag = 0.5 * m->rho * m->cd;
 	r.Md = m->A * m->z_cp;

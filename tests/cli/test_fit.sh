@@ -52,7 +52,7 @@ is_rel "$(csv_get sk.csv K)" 3.6000324 0.01 "K from the remaining rows (1 %)"
 { sed -n '1,8p' "$DATA/impulse-ef10.csv"; echo '0.0014,nan'; sed -n '9,$p' "$DATA/impulse-ef10.csv"; } >badimp.csv
 "$F" impulse --skip-bad-rows badimp.csv >ski.csv 2>ski.err
 ok $? "--skip-bad-rows on a ring-down"
-grep -q 'skipped 1 bad row$' ski.err; ok $? "ring-down: one row skipped"
+grep -q 'skipped 1 bad row: badimp.csv line 9$' ski.err; ok $? "ring-down: one row skipped, at its line"
 is_rel "$(csv_get ski.csv fd)" 64.694409 0.001 "ring-down fd with a row skipped"
 printf 'angle,load\nx,1\n,2\n' >allbad.csv
 expect_fail 65 "allbad.csv:1: no data rows" "all rows skipped: no data rows" -- "$F" scale --skip-bad-rows allbad.csv

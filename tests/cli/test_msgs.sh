@@ -59,7 +59,7 @@ ok $? "with t[s] written, W16 says to check the time column's unit"
 printf 't,F\n0,0\n1e8,1\n' >long.csv
 "$S" $P --force-record long.csv --rate 1e-6 >/dev/null 2>err; rc=$?
 is_eq "$rc" 1 "a run CVODE cannot finish exits 1"
-grep -v ': warning: ' err | grep -q 'CV_TOO_MUCH_WORK.*is a record.s time column in ms (write t\[ms\] in its header)'
+grep -v ': warning: ' err | grep -q 'CV_TOO_MUCH_WORK.*is the record.s time column in ms (write t\[ms\] in its header)'
 ok $? "and its message says what to try (t[ms], --duration, --method bdf)"
 
 # --- ring-down and scale logs: an absurd cell at its own line ------------

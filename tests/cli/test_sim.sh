@@ -150,7 +150,7 @@ N=$((N + $(grep -c '^ok\|^not ok' bad.tap))); FAILED=$((FAILED + $(grep -c '^not
 expect_fail 66 "nothere.csv" "missing record file" -- "$S" --preset EF10 $q --flow nothere.csv
 expect_fail 64 "--inertia: must be positive" "--inertia 0" -- "$S" --preset EF10 $q --inertia 0 --step 1
 expect_fail 64 "--k1: must not be negative" "k1 < 0" -- "$S" --preset EF10 $q --k1 -1 --step 1
-expect_fail 64 "total stiffness K must be positive" "K = 0" -- "$S" --preset EF10 $q --k1 0 --sensor-stiffness 0 --step 1
+expect_fail 64 "--k1: the total stiffness K = k1 + k2 l^2 must be positive" "K = 0" -- "$S" --preset EF10 $q --k1 0 --sensor-stiffness 0 --step 1
 expect_fail 64 "--rtol" "negative rtol" -- "$S" --preset EF10 $q --step 1 --rtol -1e-8
 expect_fail 64 "--rate" "rate above 1e8 Hz" -- "$S" --preset EF10 $q --step 1 --rate 2e8
 expect_fail 64 "more than 1e+08" "a run of more than 1e8 rows without --force" -- "$S" --preset EF10 $q --step 1 --duration 1e4 --rate 1e5
