@@ -426,10 +426,14 @@ typedef struct {
 	int mode;        /* 0 rate, 1 record times, 2 every step */
 	double dt;
 	size_t i, n;     /* next index, count */
+	size_t nreg;     /* samples on the clock; one more (n = nreg + 1) is
+	                  * the end of the run when the clock misses it */
 } outclock;
 
 static double out_time(const struct run *r, const outclock *c, size_t i)
 {
+	if (i >= c->nreg)
+		return r->t_end;
 	if (c->mode == 1)
 		return r->f->t[i];
 	return i + 1 == c->n && c->mode == 0 && fabs(r->t0 + (double)i * c->dt - r->t_end) < 1e-9 * c->dt
@@ -1080,6 +1084,10 @@ static whisker_status simulate(const whisker_sim_model *m,
 		oc.n = oc.i;
 		while (oc.n < f->n && f->t[oc.n] <= r.t_end)
 			oc.n++;
+		oc.nreg = oc.n;
+		/* the last row is the state at the end of the run */
+		if (oc.n == oc.i || f->t[oc.n - 1] < r.t_end - snap(&r, r.t_end))
+			oc.n++;
 	} else {
 		double rate = oo.rate;
 		if (isnan(rate)) {
@@ -1093,7 +1101,11 @@ static whisker_status simulate(const whisker_sim_model *m,
 		if (!(rate > 0) || !isfinite(rate))
 			return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL, "output rate must be positive (got %g Hz)", rate);
 		oc.dt = 1 / rate;
-		oc.n = (size_t)floor(oo.duration * rate + 1e-9) + 1;
+		oc.n = oc.nreg = (size_t)floor(oo.duration * rate + 1e-9) + 1;
+		/* the last row is the state at the end of the run, also when
+		 * the rate does not divide the duration */
+		if ((double)(oc.nreg - 1) * oc.dt < oo.duration - 1e-9 * oc.dt)
+			oc.n++;
 	}
 
 	y0[0] = oo.theta0;
