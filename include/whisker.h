@@ -1565,6 +1565,8 @@ typedef struct {
 	double k_noise;      /* dv = k_noise noise when dv is not given (2)    */
 	double theta_max;    /* max-angle, rad (NAN: no angle limit)           */
 	double v_sat;        /* saturation voltage, V (NAN: none)              */
+	double u_noise;      /* standard uncertainty of noise, V (NAN: not
+	                      * known; whisker_noise_sd_u for a record)      */
 } whisker_report_opts;
 void whisker_report_defaults(whisker_report_opts *o);
 
@@ -1573,7 +1575,8 @@ enum { WHISKER_UMAX_NONE = 0, WHISKER_UMAX_ANGLE = 1, WHISKER_UMAX_VOLTAGE = 2 }
 typedef struct {
 	double dv;               /* resolution used, V                        */
 	double noise;            /* reading noise used for u_U, V             */
-	double umin, u_umin;     /* threshold speed sqrt(dv/|a|), m/s; u from u_a */
+	double umin, u_umin;     /* threshold speed sqrt(dv/|a|), m/s; u from
+	                          * u_a and u_dv                              */
 	double umax;             /* saturation speed, m/s (NAN: no limit)     */
 	int umax_by;             /* WHISKER_UMAX_*                            */
 	double range, span;      /* umax/umin, umax - umin                    */
@@ -1583,6 +1586,7 @@ typedef struct {
 	/* the bench fit's, from the record (NAN without a bench part):
 	 * % of the full-scale output (ANSI/ISA-S37.1) */
 	double linearity, hysteresis, repeatability;
+	double u_dv;             /* u of dv from u_noise (NAN: not known)    */
 } whisker_report;
 
 /* The figures at one speed U. */
@@ -1941,6 +1945,14 @@ whisker_status whisker_predict_codes_checked(const whisker_design *dsg,
 #define WHISKER_REC_SPAN_PERIODS 1e6
 void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
                               double fn, int unit_given);
+
+/* ------------------------------------------------------------------ */
+/* Uncertainty of a noise estimate                                     */
+/* ------------------------------------------------------------------ */
+
+/* The standard uncertainty of an SD sd estimated from n samples of
+ * normal noise (whisker_noise_sd): sd/sqrt(2 (n - 1)); NAN for n < 2. */
+double whisker_noise_sd_u(double sd, size_t n);
 
 #ifdef __cplusplus
 }

@@ -607,8 +607,9 @@ static whisker_status apply_file(options *o, const cli_layout *L, const char *pa
 	return st;
 }
 
-/* --noise-file: the noise SD of a still-water record (column v) */
-static whisker_status noise_file(options *o, double *noise, whisker_error *err)
+/* --noise-file: the noise SD of a still-water record (column v), and its
+ * standard uncertainty (u may be NULL) */
+static whisker_status noise_file(options *o, double *noise, double *u, whisker_error *err)
 {
 	const whisker_log_col c[1] = {
 		{ .name = "v", .aliases = v_alias, .override = o->volt_col, .si_unit = "V", .required = 1, .max_abs = 1e6 } };
@@ -616,6 +617,8 @@ static whisker_status noise_file(options *o, double *noise, whisker_error *err)
 	whisker_status st = read_log(o, o->noisef, c, 1, -1, &log, err);
 	if (!st)
 		st = whisker_log_locate(&log, whisker_noise_sd(log.col[0], log.n, NULL, noise, err), err);
+	if (!st && u)
+		*u = whisker_noise_sd_u(*noise, log.n);
 	whisker_log_free(&log);
 	return st;
 }
@@ -649,7 +652,7 @@ static int run_apply(options *o)
 		whisker_speed_limits(cal.a, cal.v0, NAN, NAN, NAN, NAN, d.sens.dv, &umin, NULL);
 	double noise = o->noise;
 	if (!st && o->noisef && !isfinite(noise))
-		st = noise_file(o, &noise, &err);
+		st = noise_file(o, &noise, NULL, &err);
 	if (!st)
 		st = whisker_calibration_inverse(&cal, noise, umin, &inv, &err);
 	if (!st && !(inv.noise > 0) && !isfinite(noise) && o->c.warn_mode != CLI_WARN_NONE)
@@ -711,7 +714,7 @@ static int run_report(options *o)
 	ro.v_sat = d.sens.v_sat;
 	ro.dv = d.sens.dv;
 	if (!st && o->noisef && !isfinite(o->noise))
-		st = noise_file(o, &ro.noise, &err);
+		st = noise_file(o, &ro.noise, &ro.u_noise, &err);
 	if (!st)
 		st = whisker_calib_report(&cal, &ro, &r, &err);
 	/* the speeds: --at, else the ends of the tow range */

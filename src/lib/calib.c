@@ -1755,7 +1755,7 @@ int whisker_calib_outside(const whisker_calibration *c, const whisker_inverse *i
 
 void whisker_report_defaults(whisker_report_opts *o)
 {
-	o->dv = o->noise = o->theta_max = o->v_sat = NAN;
+	o->dv = o->noise = o->theta_max = o->v_sat = o->u_noise = NAN;
 	o->k_noise = 2;
 }
 
@@ -1781,6 +1781,14 @@ whisker_status whisker_noise_sd(const double *v, size_t n, double *mean,
 	return WHISKER_OK;
 }
 
+/* the SD s of n normal samples: (n - 1) s^2/sigma^2 is chi^2 with n - 1
+ * degrees of freedom, so var(s^2) = 2 sigma^4/(n - 1) and, to first
+ * order, u(s)/s = 1/sqrt(2 (n - 1)) */
+double whisker_noise_sd_u(double sd, size_t n)
+{
+	return n >= 2 ? sd / sqrt(2.0 * (double)(n - 1)) : NAN;
+}
+
 whisker_status whisker_calib_report(const whisker_calibration *c,
                                     const whisker_report_opts *o,
                                     whisker_report *r, whisker_error *err)
@@ -1790,6 +1798,7 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 
 	memset(r, 0, sizeof *r);
 	r->dv = r->noise = r->umin = r->umax = r->u_umin = r->range = r->span = r->range_check = NAN;
+	r->u_dv = NAN;
 	r->linearity = c->linearity;
 	r->hysteresis = c->hysteresis;
 	r->repeatability = c->repeatability;
@@ -1797,9 +1806,10 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 		return st;
 	if (isfinite(o->dv) && o->dv > 0)
 		r->dv = o->dv;
-	else if (isfinite(o->noise) && o->noise > 0)
+	else if (isfinite(o->noise) && o->noise > 0) {
 		r->dv = o->k_noise * o->noise;
-	else
+		r->u_dv = o->k_noise * o->u_noise; /* NAN when not known */
+	} else
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
 		                    "the threshold speed needs a resolution (--resolution) or the noise of a still-water record");
 	/* reading noise of the inverse prediction: measured, else dv/k */
@@ -1816,7 +1826,12 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 		whisker_speed_limits(a, r->inv.v0, fabs(a), stiff, o->theta_max, NAN, NAN, NULL, &ua);
 		r->umax_by = (isfinite(ua) && ua == r->umax) ? WHISKER_UMAX_ANGLE : WHISKER_UMAX_VOLTAGE;
 	}
-	r->u_umin = isfinite(c->u_a) ? r->umin * c->u_a / (2 * fabs(a)) : NAN;
+	/* umin = sqrt(dv/|a|): u(umin)/umin = (1/2) sqrt((u_a/a)^2 + (u_dv/dv)^2),
+	 * the second term only when dv came from a noise of known u */
+	{
+		double ra = c->u_a / fabs(a), rd = isfinite(r->u_dv) ? r->u_dv / r->dv : 0;
+		r->u_umin = isfinite(c->u_a) ? 0.5 * r->umin * sqrt(ra * ra + rd * rd) : NAN;
+	}
 	r->range = r->umax / r->umin;
 	r->span = r->umax - r->umin;
 	/* eq 21: U_max/U_min = sqrt(C l theta_max/dv) when the angle limits */
@@ -1843,9 +1858,10 @@ void whisker_calib_report_at(const whisker_report *r, double U,
 static const char *const umax_names[] = { "", "angle", "voltage", NULL };
 static const whisker_column report_cols[] = {
 	{ "resolution", "V", "voltage resolution dv used for the threshold", WHISKER_COL_NUM, RF(dv), 0, NULL },
+	{ "u_resolution", "V", "standard uncertainty of dv (a still-water record's noise; empty: not known)", WHISKER_COL_NUM, RF(u_dv), 0, NULL },
 	{ "noise", "V", "reading noise used for u_U", WHISKER_COL_NUM, RF(noise), 0, NULL },
 	{ "umin", "m/s", "threshold speed sqrt(dv/|a|)", WHISKER_COL_NUM, RF(umin), 0, NULL },
-	{ "u_umin", "m/s", "standard uncertainty of umin (from u_a)", WHISKER_COL_NUM, RF(u_umin), 0, NULL },
+	{ "u_umin", "m/s", "standard uncertainty of umin (from u_a and u_resolution)", WHISKER_COL_NUM, RF(u_umin), 0, NULL },
 	{ "umax", "m/s", "saturation speed (max-angle or saturation voltage)", WHISKER_COL_NUM, RF(umax), 0, NULL },
 	{ "umax_by", NULL, "what sets umax: angle or voltage", WHISKER_COL_ENUM, RF(umax_by), 0, umax_names },
 	{ "range", "1", "dynamic range umax/umin", WHISKER_COL_NUM, RF(range), 0, NULL },
