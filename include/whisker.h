@@ -1954,6 +1954,19 @@ void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
  * normal noise (whisker_noise_sd): sd/sqrt(2 (n - 1)); NAN for n < 2. */
 double whisker_noise_sd_u(double sd, size_t n);
 
+/* ------------------------------------------------------------------ */
+/* Voltage column plausibility                                         */
+/* ------------------------------------------------------------------ */
+
+/* W16 (severe) when a log's voltage column (v, n samples, SI) reaches
+ * beyond WHISKER_V_PLAUSIBLE_MAX: no flex-sensor bridge gives that, a
+ * log in mV read as volts does.  name: the column's header name;
+ * unit_given: the header named the unit (v[V]); 0: the text suggests
+ * v[mV]. */
+#define WHISKER_V_PLAUSIBLE_MAX 50.0
+void whisker_warn_log_voltage(whisker_warnings *w, const char *name, const double *v,
+                              size_t n, int unit_given);
+
 #ifdef __cplusplus
 }
 #endif

@@ -319,6 +319,9 @@ static whisker_status fit_bench_file(options *o, const char *path, double ell, b
 	if (!st)
 		st = whisker_log_locate(&b->log, whisker_fit_bench(b->log.col[0], b->log.col[1], b->ph, sw,
 		                        b->log.n, &bo, &b->fit, err), err);
+	if (!st) /* W16: a log in mV read as volts */
+		whisker_warn_log_voltage(&b->fit.warn, b->log.header[1], b->log.col[1], b->log.n,
+		                         (int)((b->log.unit_given >> 1) & 1));
 	free(sw);
 	return st;
 }
@@ -352,6 +355,11 @@ static whisker_status fit_tow_file(options *o, const char *path, tow_data *d, wh
 	d->U = d->log.col[0];
 	d->v = d->log.col[1];
 	d->n = d->log.n;
+	/* W16: a log in mV read as volts (on the samples, before runs
+	 * replace them) */
+	whisker_warnings vw;
+	memset(&vw, 0, sizeof vw);
+	whisker_warn_log_voltage(&vw, d->log.header[1], d->v, d->n, (int)((d->log.unit_given >> 1) & 1));
 	if (d->log.column[3] >= 0) {
 		st = whisker_fit_tow_raw(d->log.col[3], d->U, d->v, d->n, &o->split, &to, &d->fit, &d->runs,
 		                         &d->n, &d->res, &d->noise, err);
@@ -364,6 +372,8 @@ static whisker_status fit_tow_file(options *o, const char *path, tow_data *d, wh
 		     : whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 	}
 	free(ids);
+	if (!st)
+		whisker_warnings_merge(&d->fit.warn, &vw);
 	return whisker_log_locate(&d->log, st, err);
 }
 

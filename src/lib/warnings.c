@@ -587,3 +587,38 @@ void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
 		whisker_warn(w, WHISKER_W16, 0, "%s", one);
 	}
 }
+
+/* W16 for a voltage column: flex-sensor bridges and their amplifiers
+ * give volts to some tens of volts; a log beyond WHISKER_V_PLAUSIBLE_MAX
+ * is one in mV read as volts (C or a 1000 times too large, inside their
+ * wide plausible ranges). */
+void whisker_warn_log_voltage(whisker_warnings *w, const char *name, const double *v,
+                              size_t n, int unit_given)
+{
+	char one[300];
+	double top = 0;
+
+	if (!v)
+		return;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(v[i]) && fabs(v[i]) > top)
+			top = fabs(v[i]);
+	if (!(top > WHISKER_V_PLAUSIBLE_MAX))
+		return;
+	if (!name || !*name)
+		name = "v";
+	if (unit_given)
+		snprintf(one, sizeof one, "%.40s up to %.4g V is implausible for a flex-sensor output "
+		         "(plausible up to %g V): check the voltage column's unit", name, top, WHISKER_V_PLAUSIBLE_MAX);
+	else
+		snprintf(one, sizeof one, "%.40s up to %.4g V is implausible for a flex-sensor output "
+		         "(plausible up to %g V): is the voltage column in mV? write %.40s[mV]", name, top,
+		         WHISKER_V_PLAUSIBLE_MAX, name);
+	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
+		char prev[sizeof w->text[0]];
+		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
+		whisker_warn(w, WHISKER_W16, 1, "%.99s; %.199s", prev, one);
+	} else {
+		whisker_warn(w, WHISKER_W16, 1, "%s", one);
+	}
+}
