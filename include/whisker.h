@@ -1576,7 +1576,7 @@ typedef struct {
 	double dv;               /* resolution used, V                        */
 	double noise;            /* reading noise used for u_U, V             */
 	double umin, u_umin;     /* threshold speed sqrt(dv/|a|), m/s; u from
-	                          * u_a and u_dv                              */
+	                          * u_a and, when dv = k_noise noise, u_noise */
 	double umax;             /* saturation speed, m/s (NAN: no limit)     */
 	int umax_by;             /* WHISKER_UMAX_*                            */
 	double range, span;      /* umax/umin, umax - umin                    */
@@ -1586,7 +1586,7 @@ typedef struct {
 	/* the bench fit's, from the record (NAN without a bench part):
 	 * % of the full-scale output (ANSI/ISA-S37.1) */
 	double linearity, hysteresis, repeatability;
-	double u_dv;             /* u of dv from u_noise (NAN: not known)    */
+	double u_noise;          /* u of noise (o->u_noise; NAN: not known)  */
 } whisker_report;
 
 /* The figures at one speed U. */

@@ -1794,11 +1794,11 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
                                     whisker_report *r, whisker_error *err)
 {
 	whisker_status st;
-	double a = c->a, stiff;
+	double a = c->a, stiff, u_dv = NAN;
 
 	memset(r, 0, sizeof *r);
 	r->dv = r->noise = r->umin = r->umax = r->u_umin = r->range = r->span = r->range_check = NAN;
-	r->u_dv = NAN;
+	r->u_noise = NAN;
 	r->linearity = c->linearity;
 	r->hysteresis = c->hysteresis;
 	r->repeatability = c->repeatability;
@@ -1808,12 +1808,14 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 		r->dv = o->dv;
 	else if (isfinite(o->noise) && o->noise > 0) {
 		r->dv = o->k_noise * o->noise;
-		r->u_dv = o->k_noise * o->u_noise; /* NAN when not known */
+		u_dv = o->k_noise * o->u_noise; /* NAN when not known */
 	} else
 		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
 		                    "the threshold speed needs a resolution (--resolution) or the noise of a still-water record");
 	/* reading noise of the inverse prediction: measured, else dv/k */
 	r->noise = whisker_calibration_noise(c, o->noise);
+	if (isfinite(o->noise) && o->noise == r->noise)
+		r->u_noise = o->u_noise;
 	if (!(r->noise > 0))
 		r->noise = r->dv / o->k_noise;
 	r->inv.noise = r->noise;
@@ -1829,7 +1831,7 @@ whisker_status whisker_calib_report(const whisker_calibration *c,
 	/* umin = sqrt(dv/|a|): u(umin)/umin = (1/2) sqrt((u_a/a)^2 + (u_dv/dv)^2),
 	 * the second term only when dv came from a noise of known u */
 	{
-		double ra = c->u_a / fabs(a), rd = isfinite(r->u_dv) ? r->u_dv / r->dv : 0;
+		double ra = c->u_a / fabs(a), rd = isfinite(u_dv) ? u_dv / r->dv : 0;
 		r->u_umin = isfinite(c->u_a) ? 0.5 * r->umin * sqrt(ra * ra + rd * rd) : NAN;
 	}
 	r->range = r->umax / r->umin;
@@ -1858,10 +1860,10 @@ void whisker_calib_report_at(const whisker_report *r, double U,
 static const char *const umax_names[] = { "", "angle", "voltage", NULL };
 static const whisker_column report_cols[] = {
 	{ "resolution", "V", "voltage resolution dv used for the threshold", WHISKER_COL_NUM, RF(dv), 0, NULL },
-	{ "u_resolution", "V", "standard uncertainty of dv (a still-water record's noise; empty: not known)", WHISKER_COL_NUM, RF(u_dv), 0, NULL },
 	{ "noise", "V", "reading noise used for u_U", WHISKER_COL_NUM, RF(noise), 0, NULL },
+	{ "u_noise", "V", "standard uncertainty of the noise SD (a still-water record's; empty: not known)", WHISKER_COL_NUM, RF(u_noise), 0, NULL },
 	{ "umin", "m/s", "threshold speed sqrt(dv/|a|)", WHISKER_COL_NUM, RF(umin), 0, NULL },
-	{ "u_umin", "m/s", "standard uncertainty of umin (from u_a and u_resolution)", WHISKER_COL_NUM, RF(u_umin), 0, NULL },
+	{ "u_umin", "m/s", "standard uncertainty of umin (from u_a and u_noise)", WHISKER_COL_NUM, RF(u_umin), 0, NULL },
 	{ "umax", "m/s", "saturation speed (max-angle or saturation voltage)", WHISKER_COL_NUM, RF(umax), 0, NULL },
 	{ "umax_by", NULL, "what sets umax: angle or voltage", WHISKER_COL_ENUM, RF(umax_by), 0, umax_names },
 	{ "range", "1", "dynamic range umax/umin", WHISKER_COL_NUM, RF(range), 0, NULL },
