@@ -3304,25 +3304,62 @@ static void rd_kick_change(rd_fit *C)
 	*C->r = rsave;
 }
 
-#define RD_HOLD_SPAN 1  /* the hold's change point: later starts within a period, */
-#define RD_HOLD_FS 40   /* below 40 samples a period (of a fitted fd that the     */
-                        /* held samples may have drawn low), ...                  */
-#define RD_HOLD_STEPS 24 /* ... and (checking --from) in at most 24 steps         */
+#define RD_HOLD_SPAN 1   /* the hold's change point: later starts within a period, */
+#define RD_HOLD_FS 40    /* sample by sample below 40 samples a period, ...        */
+#define RD_HOLD_STEPS 24 /* ... else first in 24 steps                              */
+
+/* The residual sum of squares of the least-squares line through
+ * (t, y) on [i0, s), about its mean time; 0 for one or two samples. */
+static double line_sse(const double *t, const double *y, size_t i0, size_t s)
+{
+	double n = 0, mt = 0, my = 0, stt = 0, sty = 0, syy = 0;
+	for (size_t i = i0; i < s; i++) {
+		n++; mt += t[i]; my += y[i];
+	}
+	if (n < 3)
+		return 0;
+	mt /= n; my /= n;
+	for (size_t i = i0; i < s; i++) {
+		double a = t[i] - mt, b = y[i] - my;
+		stt += a * a; sty += a * b; syy += b * b;
+	}
+	return stt > 0 ? fmax(0, syy - sty * sty / stt) : 0;
+}
+
+/* One candidate of rd_hold_point: the line on [i0, s) and the model
+ * refitted on [s, cut); keeps the least total in *best, its start in *sb
+ * and the later fit's residual variance in *vb.  0 when the line alone
+ * already exceeds *best (no later start can win: it only grows). */
+static int rd_hold_try(const rd_fit *C, size_t s, size_t cut, double *best, size_t *sb,
+                       double *vb)
+{
+	const rd_prob *P = &C->P;
+	double head = line_sse(C->t, C->y, P->i0, s);
+	if (head >= *best)
+		return 0;
+	rd_fit D;
+	if (!rd_refit_at(C, s, cut, &D) && 2 * D.F + head < *best) {
+		*best = 2 * D.F + head;
+		*sb = s;
+		*vb = D.P.nobs > (size_t)P->np ? 2 * D.F / (double)(D.P.nobs - (size_t)P->np) : 0;
+	}
+	return 1;
+}
 
 /* The change point between a straight line (a held or ramped shaft, or
  * the baseline before a kick: its level and slope, fitted on the head
- * [i0, s); exact for a head of one or two samples) and the free decay
- * (the model refitted on [s, cut)), over later starts s within
- * RD_HOLD_SPAN periods of the start, in steps of `step` samples: the
- * start with the least total residual sum of squares over [i0, cut).
- * Returns it (i0: none, or the start itself), *gain its drop against the
+ * [i0, s)) and the free decay (the model refitted on [s, cut)), over
+ * later starts s within RD_HOLD_SPAN periods of the start, in steps of
+ * `step` samples and then sample by sample about the best: the start
+ * with the least total residual sum of squares over [i0, cut).  Returns
+ * it (i0: none, or the start itself), *gain its drop against the
  * start's fit in noise variances (s2), or in the later fit's residual
  * variances where those are larger.  The comparison runs over the decay
  * and RD_KICK_TAIL decay times after it. */
 static size_t rd_hold_point(const rd_fit *C, size_t step, double s2, double *gain)
 {
 	const rd_prob *P = &C->P;
-	const double *t = C->t, *y = C->y, *p = C->p;
+	const double *p = C->p;
 	*gain = 0;
 	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
 	double tail = RD_KICK_TAIL / (p[PS] * P->dt) + (double)K;
@@ -3337,29 +3374,14 @@ static size_t rd_hold_point(const rd_fit *C, size_t step, double s2, double *gai
 	}
 	double f0 = 2 * D.F, best = f0, vb = 0;
 	size_t sb = P->i0;
-	for (size_t s = P->i0 + step; s <= P->i0 + K && s + RD_MIN_SAMPLES <= cut; s += step) {
-		/* the head's line by least squares about its mean time (its
-		 * residual sum grows with s: beyond the best total no later
-		 * start can win) */
-		double n = 0, mt = 0, my = 0, stt = 0, sty = 0, syy = 0;
-		for (size_t i = P->i0; i < s; i++) {
-			n++; mt += t[i]; my += y[i];
-		}
-		mt /= n; my /= n;
-		for (size_t i = P->i0; i < s; i++) {
-			double a = t[i] - mt, b = y[i] - my;
-			stt += a * a; sty += a * b; syy += b * b;
-		}
-		double head = n > 2 && stt > 0 ? fmax(0, syy - sty * sty / stt) : 0;
-		if (head >= best)
+	for (size_t s = P->i0 + step; s <= P->i0 + K && s + RD_MIN_SAMPLES <= cut; s += step)
+		if (!rd_hold_try(C, s, cut, &best, &sb, &vb))
 			break;
-		if (rd_refit_at(C, s, cut, &D))
-			continue;
-		if (2 * D.F + head < best) {
-			best = 2 * D.F + head;
-			sb = s;
-			vb = D.P.nobs > (size_t)P->np ? 2 * D.F / (double)(D.P.nobs - (size_t)P->np) : 0;
-		}
+	if (step > 1 && sb > P->i0) {
+		size_t c = sb;
+		for (size_t s = c - step + 1; s < c + step && s + RD_MIN_SAMPLES <= cut; s++)
+			if (s != c && s > P->i0)
+				rd_hold_try(C, s, cut, &best, &sb, &vb);
 	}
 	*C->r = rsave;
 	/* in noise variances, or the later fit's residual variance where
@@ -3376,27 +3398,33 @@ static int rd_hold_wins(const rd_fit *C, double gain)
 	return gain > 2 * log((double)C->P.nobs) + RD_TRIM_GAIN;
 }
 
-/* Below RD_HOLD_FS samples a period the release scan has too few samples
- * of contact before it to fit its line (a quarter period), and a window
- * may start a sample or three inside the hold or ramp that a pin or hand
- * let go: the model then bends through the held samples (fd drawn low by
- * up to 30 % at zeta 0.2..0.5, where the decay lasts a period or two).
- * The change point between line and decay (rd_hold_point, at every
- * sample) moves the start, as for a kick at a poor SNR (rd_kick_change).
- * Only at a good SNR (rd_poor_snr): within the noise a line through a
- * stretch of samples is no sign of a hold (a random walk has them, and
- * its fit from there came back oscillating). */
+/* A window may start inside the hold or ramp that a pin or hand let go:
+ * below RD_HOLD_FS samples a period, where a quarter period of contact
+ * holds too few samples for the release scan's line, a sample or three
+ * inside (the model bends through the held samples: fd drawn low by up
+ * to 30 % at zeta 0.2..0.5, where the decay lasts a period or two), and
+ * now and then more at any sampling.  The change point between line and
+ * decay (rd_hold_point: sample by sample below RD_HOLD_FS, else in
+ * RD_HOLD_STEPS steps a period, then sample by sample) moves the start,
+ * as for a kick at a poor SNR (rd_kick_change), where the later fit is
+ * an identifiable ring-down.  Only at a good SNR (rd_poor_snr): within
+ * the noise a straight stretch is no sign of a hold (a random walk and
+ * a step in noise have them, and their fits from there came back
+ * oscillating). */
 static void rd_hold_change(rd_fit *C)
 {
 	const rd_prob *P = &C->P;
-	if (P->expo || isfinite(C->o->t_from) || rd_poor_snr(C) ||
-	    !(2 * M_PI / P->dt < RD_HOLD_FS * fabs(C->p[PW])) || rd_window_clipped(C))
+	if (P->expo || isfinite(C->o->t_from) || rd_poor_snr(C) || rd_window_clipped(C))
 		return;
+	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(C->p[PW]) / P->dt);
+	size_t step = 2 * M_PI / P->dt < RD_HOLD_FS * fabs(C->p[PW]) || K < RD_HOLD_STEPS ?
+	              1 : K / RD_HOLD_STEPS;
 	double gain;
-	size_t sb = rd_hold_point(C, 1, C->noise_w * C->noise_w, &gain);
+	size_t sb = rd_hold_point(C, step, C->noise_w * C->noise_w, &gain);
 	whisker_rd_fit rsave = *C->r;
 	rd_fit B;
-	if (sb > P->i0 && rd_hold_wins(C, gain) && !rd_refit_at(C, sb, P->i1, &B)) {
+	if (sb > P->i0 && rd_hold_wins(C, gain) && !rd_refit_at(C, sb, P->i1, &B) &&
+	    rd_identifiable(&B, NULL) == WHISKER_OK) {
 		*C = B;
 		if (C->irel < C->P.i0)
 			C->irel = C->P.i0;

@@ -14,7 +14,8 @@
 #    now starts it at the release (and a sigma known to no better than
 #    half its value is refused at every SNR: a record that ends within a
 #    decay time);
-#  - holds let go at rest at 10 samples a period (whisker-gen);
+#  - holds let go at rest at 10 and 60 samples a period (whisker-gen),
+#    and --from inside a hold or before a kick;
 #  - a long hold released shortly before the record ends;
 #  - a record quantised above its noise (a coarse ADC).
 . "$WHISKER_TOP/tests/cli/lib.sh"
@@ -68,29 +69,37 @@ expect_fail 1 "the decay is not determined" "a record that ends 0.7 decay times 
 grep -q "it ends within a decay time" "$T/err"
 ok $? "  the refusal names the likely causes"
 
-# holds let go at rest at 10 samples a period, zeta 0.45..0.5, 40 dB:
-# the window started a sample or three inside the hold, the model bent
-# through the held samples, and fd came out 5..16 standard errors low
-# with exit 0 (W10 only); a change point between the held line and the
-# decay (refitted from each later start within a period) moves the start
-while read -r fs n zeta ramp th seed; do
+# holds let go at rest, 40 dB, from a 50 Hz mode: at 10 samples a
+# period and zeta 0.45..0.5 the window started a sample or three inside
+# the hold, the model bent through the held samples, and fd came out 5..16
+# standard errors low with exit 0 (W10 only); at 60 samples a period and
+# zeta 0.45 it started a few samples inside (fd 6 to 14 standard errors
+# low in 16 of 40 such records).  A change point between the held line
+# and the decay (refitted from each later start within a period) moves
+# the start to within a sample (10 a period) or three (60 a period) of
+# the release (the two zeta 0.28..0.29 records fitted before too)
+while read -r fs n zeta ramp th seed tol; do
 	"$G" protocol fs="$fs" n="$n" fn=50 zeta="$zeta" snr=40 hold=0.01 contacts=1 t_start=0.05 \
 		t_ramp="$ramp" t_hold="$th" offset=0.002 drift=0.001 seed="$seed" >h.csv
 	"$F" impulse --medium air --warnings none h.csv >o.csv
 	ok $? "a hold let go at rest, $fs Hz for a 50 Hz mode, zeta $zeta (seed $seed): fits"
 	ok_fit_within o.csv "$(gen_truth h.csv sigma)" "$(gen_truth h.csv fd)" 3.29 "  "
 	t=$(csv_get o.csv t_from)
-	awk -v t="$t" -v r="$(gen_truth h.csv t)" -v fs="$fs" 'BEGIN { exit !(t > r - 1.01 / fs && t < r + 2.01 / fs) }'
-	ok $? "  the window starts within a sample of the release ($t s; release at $(gen_truth h.csv t) s)"
+	awk -v t="$t" -v r="$(gen_truth h.csv t)" -v fs="$fs" -v k="$tol" 'BEGIN { exit !(t > r - (k + 0.01) / fs && t < r + (k + 1.01) / fs) }'
+	ok $? "  the window starts within $tol sample(s) of the release ($t s; release at $(gen_truth h.csv t) s)"
 done <<'LIST'
-514.28 154 0.475 0.0374 0.00454 4
-476.6735 143 0.5 0.01944 0.0095 14
-483.1933 144 0.463 0.0224 0.01398 29
-499.4298 149 0.446 0.02698 0.0117 40
-475.5635 142 0.448 0.06222 0.00858 47
-499.6533 149 0.496 0.05082 0.01568 60
-492.7487 147 0.282 0.02992 0.00926 5
-498.0046 149 0.292 0.05128 0.01476 33
+514.28 154 0.475 0.0374 0.00454 4 1
+476.6735 143 0.5 0.01944 0.0095 14 1
+483.1933 144 0.463 0.0224 0.01398 29 1
+499.4298 149 0.446 0.02698 0.0117 40 1
+475.5635 142 0.448 0.06222 0.00858 47 1
+499.6533 149 0.496 0.05082 0.01568 60 1
+492.7487 147 0.282 0.02992 0.00926 5 1
+498.0046 149 0.292 0.05128 0.01476 33 1
+3018.4141 1207 0.45 0.03048 0.03604 1 3
+2956.4920 1182 0.45 0.02992 0.02314 5 3
+2918.9901 1167 0.45 0.021 0.03694 10 3
+2964.3779 1185 0.45 0.06514 0.01536 12 3
 LIST
 
 # a window the optimiser cannot fit (16 dB, zeta 0.3, 11 samples a
