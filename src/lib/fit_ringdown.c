@@ -3304,22 +3304,26 @@ static void rd_kick_change(rd_fit *C)
 	*C->r = rsave;
 }
 
-#define RD_HOLD_SPAN 1   /* the hold's change point: later starts within a period, */
-#define RD_HOLD_FS 40    /* sample by sample below 40 samples a period, ...        */
-#define RD_HOLD_STEPS 24 /* ... else first in 24 steps                              */
+#define RD_HOLD_SPAN 1   /* the hold's change point: later starts within a period */
 
 /* The residual sum of squares of the least-squares line through
- * (t, y) on [i0, s), about its mean time; 0 for one or two samples. */
-static double line_sse(const double *t, const double *y, size_t i0, size_t s)
+ * (t, y) on [i0, s), about its mean time, clipped samples (clip, may be
+ * NULL) left out; 0 for one or two samples. */
+static double line_sse(const double *t, const double *y, const unsigned char *clip,
+                       size_t i0, size_t s)
 {
 	double n = 0, mt = 0, my = 0, stt = 0, sty = 0, syy = 0;
 	for (size_t i = i0; i < s; i++) {
+		if (clip && clip[i])
+			continue;
 		n++; mt += t[i]; my += y[i];
 	}
 	if (n < 3)
 		return 0;
 	mt /= n; my /= n;
 	for (size_t i = i0; i < s; i++) {
+		if (clip && clip[i])
+			continue;
 		double a = t[i] - mt, b = y[i] - my;
 		stt += a * a; sty += a * b; syy += b * b;
 	}
@@ -3334,7 +3338,7 @@ static int rd_hold_try(const rd_fit *C, size_t s, size_t cut, double *best, size
                        double *vb)
 {
 	const rd_prob *P = &C->P;
-	double head = line_sse(C->t, C->y, P->i0, s);
+	double head = line_sse(C->t, C->y, C->clip, P->i0, s);
 	if (head >= *best)
 		return 0;
 	rd_fit D;
@@ -3346,23 +3350,26 @@ static int rd_hold_try(const rd_fit *C, size_t s, size_t cut, double *best, size
 	return 1;
 }
 
+#define RD_HOLD_GROW 1.25 /* later starts at offsets growing by 1.25 x  */
+
 /* The change point between a straight line (a held or ramped shaft, or
  * the baseline before a kick: its level and slope, fitted on the head
  * [i0, s)) and the free decay (the model refitted on [s, cut)), over
- * later starts s within RD_HOLD_SPAN periods of the start, in steps of
- * `step` samples and then sample by sample about the best: the start
- * with the least total residual sum of squares over [i0, cut).  Returns
- * it (i0: none, or the start itself), *gain its drop against the
- * start's fit in noise variances (s2), or in the later fit's residual
- * variances where those are larger.  The comparison runs over the decay
- * and RD_KICK_TAIL decay times after it. */
-static size_t rd_hold_point(const rd_fit *C, size_t step, double s2, double *gain)
+ * later starts s up to span samples on: at offsets growing by
+ * RD_HOLD_GROW (1, 2, 3, 4, 5, 7, 9, ... samples: the release may lie a
+ * sample or a hold away), then about the best, between its neighbours,
+ * in steps 16 times finer down to one sample: the start with the least
+ * total residual sum of squares over [i0, cut).  Returns it (i0: none,
+ * or the start itself), *gain its drop against the start's fit in noise
+ * variances (s2), or in the later fit's residual variances where those
+ * are larger.  The comparison runs over the span, the decay and
+ * RD_KICK_TAIL decay times after it. */
+static size_t rd_hold_point(const rd_fit *C, size_t span, double s2, double *gain)
 {
 	const rd_prob *P = &C->P;
 	const double *p = C->p;
 	*gain = 0;
-	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(p[PW]) / P->dt);
-	double tail = RD_KICK_TAIL / (p[PS] * P->dt) + (double)K;
+	double tail = RD_KICK_TAIL / (p[PS] * P->dt) + (double)span;
 	size_t cut = tail < (double)(P->i1 - P->i0) ? P->i0 + (size_t)tail : P->i1;
 	if (!(s2 > 0) || cut < P->i0 + RD_MIN_SAMPLES + 1)
 		return P->i0;
@@ -3373,15 +3380,33 @@ static size_t rd_hold_point(const rd_fit *C, size_t step, double s2, double *gai
 		return P->i0;
 	}
 	double f0 = 2 * D.F, best = f0, vb = 0;
-	size_t sb = P->i0;
-	for (size_t s = P->i0 + step; s <= P->i0 + K && s + RD_MIN_SAMPLES <= cut; s += step)
-		if (!rd_hold_try(C, s, cut, &best, &sb, &vb))
+	size_t sb = P->i0, lo = P->i0, hi = P->i0, prev = P->i0;
+	for (double h = 1; h <= (double)span; h = fmax(h + 1, ceil(h * RD_HOLD_GROW))) {
+		size_t s = P->i0 + (size_t)h;
+		if (s + RD_MIN_SAMPLES > cut)
 			break;
-	if (step > 1 && sb > P->i0) {
+		size_t was = sb;
+		int go = rd_hold_try(C, s, cut, &best, &sb, &vb);
+		if (sb != was) {
+			lo = prev;
+			hi = s + (s - prev);
+		}
+		prev = s;
+		if (!go)
+			break;
+	}
+	/* about the best, between its neighbours */
+	for (size_t step = (hi - lo) / 16; sb > P->i0 && hi > lo + 2; step /= 16) {
+		if (step < 1)
+			step = 1;
 		size_t c = sb;
-		for (size_t s = c - step + 1; s < c + step && s + RD_MIN_SAMPLES <= cut; s++)
-			if (s != c && s > P->i0)
+		for (size_t s = lo + step; s < hi && s + RD_MIN_SAMPLES <= cut; s += step)
+			if (s != c)
 				rd_hold_try(C, s, cut, &best, &sb, &vb);
+		if (step == 1)
+			break;
+		lo = sb > step ? sb - step : P->i0;
+		hi = sb + step;
 	}
 	*C->r = rsave;
 	/* in noise variances, or the later fit's residual variance where
@@ -3399,13 +3424,12 @@ static int rd_hold_wins(const rd_fit *C, double gain)
 }
 
 /* A window may start inside the hold or ramp that a pin or hand let go:
- * below RD_HOLD_FS samples a period, where a quarter period of contact
+ * below 40 samples a period, where a quarter period of contact
  * holds too few samples for the release scan's line, a sample or three
  * inside (the model bends through the held samples: fd drawn low by up
  * to 30 % at zeta 0.2..0.5, where the decay lasts a period or two), and
  * now and then more at any sampling.  The change point between line and
- * decay (rd_hold_point: sample by sample below RD_HOLD_FS, else in
- * RD_HOLD_STEPS steps a period, then sample by sample) moves the start,
+ * decay (rd_hold_point, over later starts within a period) moves the start,
  * as for a kick at a poor SNR (rd_kick_change), where the later fit is
  * an identifiable ring-down.  Only at a good SNR (rd_poor_snr): within
  * the noise a straight stretch is no sign of a hold (a random walk and
@@ -3417,10 +3441,8 @@ static void rd_hold_change(rd_fit *C)
 	if (P->expo || isfinite(C->o->t_from) || rd_poor_snr(C) || rd_window_clipped(C))
 		return;
 	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(C->p[PW]) / P->dt);
-	size_t step = 2 * M_PI / P->dt < RD_HOLD_FS * fabs(C->p[PW]) || K < RD_HOLD_STEPS ?
-	              1 : K / RD_HOLD_STEPS;
 	double gain;
-	size_t sb = rd_hold_point(C, step, C->noise_w * C->noise_w, &gain);
+	size_t sb = rd_hold_point(C, K, C->noise_w * C->noise_w, &gain);
 	whisker_rd_fit rsave = *C->r;
 	rd_fit B;
 	if (sb > P->i0 && rd_hold_wins(C, gain) && !rd_refit_at(C, sb, P->i1, &B) &&
@@ -3440,17 +3462,23 @@ static void rd_hold_change(rd_fit *C)
 static whisker_status rd_from_check(const rd_fit *C, whisker_error *err)
 {
 	const rd_prob *P = &C->P;
-	if (P->expo || rd_window_clipped(C))
+	if (P->expo)
 		return WHISKER_OK;
-	size_t K = (size_t)ceil(RD_HOLD_SPAN * 2 * M_PI / fabs(C->p[PW]) / P->dt);
-	size_t step = K / RD_HOLD_STEPS ? K / RD_HOLD_STEPS : 1;
-	/* the noise as without --from: over the window's second half */
+	/* later starts over the window's first half (a --from far inside a
+	 * long hold or baseline); the noise as without --from: over the
+	 * window's second half */
 	double nz = noise_of(C->y, P->i0 + (P->i1 - P->i0) / 2, P->i1), gain;
-	size_t sb = rd_hold_point(C, step, nz * nz, &gain);
+	size_t sb = rd_hold_point(C, (P->i1 - P->i0) / 2, nz * nz, &gain);
+	/* a refusal of the start given needs more: correlated residuals
+	 * count at their low-frequency variance, (1 + rho) / (1 - rho) times
+	 * theirs (red noise has straight stretches: autoregressive noise of rho 0.9
+	 * had 28 of 200 --from at the true release refused without it) */
+	double rho = rd_resid_rho(C);
+	gain *= (1 - rho) / (1 + rho);
 	if (sb > P->i0 && rd_hold_wins(C, gain))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                    "--from %.6g s starts before the free decay: from it to t = %.6g s%s the record is a straight line (a hold, a ramp, or the baseline before a kick: a fit better by %.3g residual variances), not a free decay: set --from at the release",
-		                    C->t[P->i0], C->t[sb], sb + step > P->i0 + K ? " or later" : "", gain);
+		                    "--from %.6g s starts before the free decay: from it to t = %.6g s the record is a straight line (a hold, a ramp, or the baseline before a kick: a fit better by %.3g residual variances), not a free decay: set --from at the release",
+		                    C->t[P->i0], C->t[sb], gain);
 	return WHISKER_OK;
 }
 

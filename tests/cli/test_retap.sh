@@ -155,10 +155,12 @@ done_testing
 # --from inside a hold or in the baseline before a kick: the model bent
 # through the straight stretch at the window's head, exit 0 (100 samples
 # a period, zeta 0.02, 40 dB: --from 10 samples before a kick gave fd 4.8
-# standard errors low, half a period into a hold fd 5.5 low); now refused,
+# standard errors low, half a period into a hold fd 5.5 low; in the
+# shipped log, 5 samples before the kick, fd 10 low); now refused,
 # with where the free decay starts; --from at the release still fits
 "$G" protocol fs=5000 n=8000 fn=48 zeta=0.02 snr=40 hold=0.01 contacts=1 t_start=0.1 t_ramp=0.05 t_hold=0.3 seed=2 >fh.csv
 "$G" impulse fs=5000 n=6000 fn=48 zeta=0.02 snr=40 t_pre=0.1 seed=4 >fk.csv
+cp "$WHISKER_TOP/data/impulse-ef10.csv" ef.csv
 while read -r file from at what; do
 	expect_fail 1 "starts before the free decay" "--from $from, $what: refused" -- \
 		"$F" impulse --medium air --warnings none --from "$from" "$file"
@@ -170,6 +172,9 @@ fh.csv 0.44 0.45 half a period into a hold
 fh.csv 0.448 0.45 10 samples into a hold
 fk.csv 0.09 0.1 half a period before a kick
 fk.csv 0.098 0.1 10 samples before a kick
+fh.csv 0.3 0.45 7 periods into a hold
+ef.csv 0.01 0.05 the shipped log, 40 periods of baseline before its kick
+ef.csv 0.049 0.05 the shipped log, 5 samples before its kick (clipped peaks)
 LIST
 for file in fh.csv fk.csv; do
 	r=$(gen_truth "$file" t)
