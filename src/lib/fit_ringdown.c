@@ -2235,10 +2235,9 @@ static void rd_model_run(const rd_prob *P, const double *p, const double *t,
 /* The model's prediction variance at tau in units of the residual
  * variance: j^T (J^T J)^-1 j, j the Jacobian row (the backward scan
  * extrapolates, and the extrapolation's uncertainty grows). */
-static double rd_pred_var(const rd_prob *P, const double *p, const double *inv, double tau)
+/* The model's gradient in its parameters at tau, into j[0..np). */
+static void rd_jac(const rd_prob *P, const double *p, double tau, double *j)
 {
-	double j[FIT_MAXP], q = 0;
-	int np = P->np;
 	if (P->expo) {
 		double u = exp(-p[ES] * tau);
 		j[EA] = u; j[ES] = -tau * p[EA] * u; j[EC] = 1;
@@ -2248,7 +2247,14 @@ static double rd_pred_var(const rd_prob *P, const double *p, const double *inv, 
 		j[PW] = tau * (p[PB] * u - p[PA] * v); j[PC] = 1;
 	}
 	if (P->drift)
-		j[np - 1] = tau;
+		j[P->np - 1] = tau;
+}
+
+static double rd_pred_var(const rd_prob *P, const double *p, const double *inv, double tau)
+{
+	double j[FIT_MAXP], q = 0;
+	int np = P->np;
+	rd_jac(P, p, tau, j);
 	for (int a = 0; a < np; a++)
 		for (int b = 0; b < np; b++)
 			q += j[a] * inv[a * np + b] * j[b];
@@ -2620,6 +2626,114 @@ static double rd_colour_gain(const rd_fit *C, double *rho)
 	return g > 1 ? g : 1;
 }
 
+#define RD_RHO_MAXN 20000 /* the fit's share of correlated noise: windows  */
+                          /* of up to 20000 samples (beyond it is small)  */
+
+/* The least-squares fit takes up part of first-order autoregressive
+ * noise, more of it the slower the noise: the residuals' variance and
+ * lag-1 autocorrelation come out low in a window not much longer than
+ * the noise's correlation time (autoregressive noise of rho 0.9 read as
+ * 0.5..0.85 in windows of 100..450 samples, and the errors 0.3..0.7 of
+ * what the true rho gives).  Under noise of correlation rho and variance
+ * s^2 the residuals e = (I - P) n (P = J H^-1 J^T, H = J^T J) have
+ * E[e^T e] = s^2 (N - tr(H^-1 M)) and E[sum e_i e_(i-1)] = s^2 ((N - 1)
+ * rho - 2 tr(H^-1 A) + tr(H^-1 B H^-1 M)), M = J^T R J (R_ik =
+ * rho^|i-k|), A = J^T R S J = (1 + rho^2) / (2 rho) (M - H) + rho H
+ * (S the symmetric lag-1 shift, ends aside), B = J^T S J.  The rho whose
+ * expected ratio matches the observed r (bisection) is returned, *share
+ * the fit's share tr(H^-1 M) of the noise variance; r where that fails
+ * or the window is longer than RD_RHO_MAXN (*share = np). */
+static double rd_rho_unbiased(const rd_fit *C, double r, double *share)
+{
+	const rd_prob *P = &C->P;
+	int np = P->np;
+	*share = np;
+	if (!(r > 0) || P->nobs > RD_RHO_MAXN || P->nobs < 4 * (size_t)np)
+		return r;
+	double *J = malloc((size_t)np * P->nobs * sizeof *J);
+	unsigned char *brk = malloc(P->nobs);
+	if (!J || !brk) {
+		free(J);
+		free(brk);
+		return r;
+	}
+	double B[FIT_MAXP * FIT_MAXP] = { 0 }, Hi[FIT_MAXP * FIT_MAXP];
+	size_t m = 0;
+	int run = 0;
+	for (size_t i = P->i0; i < P->i1 && m < P->nobs; i++) {
+		if (C->clip && C->clip[i]) {
+			run = 0;
+			continue;
+		}
+		double *j = J + m * (size_t)np;
+		rd_jac(P, C->p, C->t[i] - P->t0, j);
+		brk[m] = !run;
+		if (run)
+			for (int a = 0; a < np; a++)
+				for (int b = 0; b < np; b++)
+					B[a * np + b] += 0.5 * (j[a] * j[b - np] + j[a - np] * j[b]);
+		run = 1;
+		m++;
+	}
+	if (fit_spd_inverse(C->H, np, Hi)) {
+		free(J);
+		free(brk);
+		return r;
+	}
+	double HB[FIT_MAXP * FIT_MAXP] = { 0 };
+	for (int a = 0; a < np; a++)
+		for (int b = 0; b < np; b++)
+			for (int k = 0; k < np; k++)
+				HB[a * np + b] += Hi[a * np + k] * B[k * np + b];
+	double lo = r, hi = 0.999, trm = np;
+	for (int it = 0; it < 40; it++) {
+		double rho = it ? 0.5 * (lo + hi) : hi;
+		/* M = J^T R J by u_i = J_i + rho u_(i-1): sum J_i u_i^T +
+		 * u_i J_i^T - J_i J_i^T, restarted after an excluded sample */
+		double M[FIT_MAXP * FIT_MAXP] = { 0 }, u[FIT_MAXP];
+		for (size_t k = 0; k < m; k++) {
+			const double *j = J + k * (size_t)np;
+			for (int a = 0; a < np; a++)
+				u[a] = j[a] + (brk[k] ? 0 : rho * u[a]);
+			for (int a = 0; a < np; a++)
+				for (int b = 0; b < np; b++)
+					M[a * np + b] += j[a] * u[b] + u[a] * j[b] - j[a] * j[b];
+		}
+		double tHM = 0, tHBHM = 0;
+		for (int a = 0; a < np; a++)
+			for (int b = 0; b < np; b++) {
+				tHM += Hi[a * np + b] * M[b * np + a];
+				double q = 0;
+				for (int k = 0; k < np; k++)
+					q += HB[a * np + k] * Hi[k * np + b];
+				tHBHM += q * M[b * np + a];
+			}
+		double tHA = (1 + rho * rho) / (2 * rho) * (tHM - np) + rho * np;
+		double den = (double)m - tHM, num = ((double)m - 1) * rho - 2 * tHA + tHBHM;
+		double f = den > 0 ? num / den : HUGE_VAL;
+		if (it == 0) {
+			if (!(f > r)) { /* even rho -> 1 reads as low as r */
+				lo = hi;
+				trm = tHM;
+				break;
+			}
+			continue;
+		}
+		if (f > r)
+			hi = rho;
+		else
+			lo = rho;
+		trm = tHM;
+	}
+	free(J);
+	free(brk);
+	double rho = 0.5 * (lo + hi);
+	if (!isfinite(trm) || !((double)m > trm))
+		return r;
+	*share = trm;
+	return rho;
+}
+
 /* s^2 (J^T J)^-1, s^2 the residual variance; where the residuals are
  * correlated (filtered or box-averaged sensor noise, a slow wobble)
  * widened by rd_colour_gain (whisker(7), RING-DOWN FIT). */
@@ -2632,6 +2746,17 @@ static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "ring-down fit: singular covariance");
 	double rho, g = rd_colour_gain(C, &rho);
+	if (rho > 0) {
+		/* the rho and variance of the noise, not of the residuals */
+		double share, r = rd_rho_unbiased(C, rho, &share);
+		if (r > rho) {
+			double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
+			double g2 = (1 - r * r) / (1 - 2 * r * c + r * r);
+			rho = r;
+			g = g2 > 1 ? g2 : 1;
+			s2 = 2 * C->F / ((double)C->P.nobs - share);
+		}
+	}
 	if (g > 1) {
 		s2 *= g;
 		C->rho = rho;

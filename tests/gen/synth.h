@@ -89,6 +89,8 @@ typedef struct {
 	double clip;    /* saturate at offset + clip*(first peak); 0: none */
 	double jitter;  /* timestamp jitter in sample periods (< 1) */
 	uint64_t seed;
+	double rho;     /* lag-1 correlation of the noise (first-order */
+	                /* autoregressive, its sd as above); 0: white   */
 } synth_ringdown_p;
 
 static double synth_sigma(const synth_ringdown_p *p)
@@ -111,6 +113,7 @@ __attribute__((unused)) static void synth_ringdown(const synth_ringdown_p *p, do
 	double peak = p->A * exp(-sg * tpk) * sin(wd * tpk);
 	double hi = p->offset + p->clip * peak;
 
+	double e = 0;
 	synth_seed(&rng, p->seed);
 	for (size_t i = 0; i < p->n; i++) {
 		double ti = (double)i / p->fs;
@@ -119,7 +122,13 @@ __attribute__((unused)) static void synth_ringdown(const synth_ringdown_p *p, do
 		double tau = ti - p->t_pre, v = p->offset + p->drift * ti;
 		if (tau >= 0)
 			v += p->A * exp(-sg * tau) * sin(wd * tau);
-		v += sn * synth_gauss(&rng);
+		if (p->rho > 0) {
+			double g = synth_gauss(&rng);
+			e = i ? p->rho * e + sqrt(1 - p->rho * p->rho) * g : g;
+			v += sn * e;
+		} else {
+			v += sn * synth_gauss(&rng);
+		}
 		if (p->clip > 0 && v > hi)
 			v = hi;
 		t[i] = ti;

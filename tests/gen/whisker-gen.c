@@ -10,7 +10,7 @@
  *   whisker-gen stream  [key=value ...]   t[s],v[V],U_true[m/s]
  *   whisker-gen flow    [key=value ...]   t[s],U[m/s] flow record
  *
- * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter seed
+ * impulse keys: fs n t_pre A fn zeta offset drift snr clip jitter rho seed
  * scale keys:   K T0 hyst arm theta_max npts quant_g noise_g seed
  * protocol keys (synth_protocols.h): fs n fn zeta offset drift snr clip
  *   contacts t_start t_ramp t_hold hold prev gap moving kick seed, and
@@ -299,17 +299,22 @@ int main(int argc, char **argv)
 	banner(argc, argv);
 	if (!strcmp(argv[1], "impulse")) {
 		double fs = 5000, n = 5000, t_pre = 0.05, A = 0.01, fn = 64.82, zeta = 0.06222,
-		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1;
+		       off = 0, drift = 0, snr = 40, clip = 0, jit = 0, seed = 1, rho = 0;
 		for (int i = 2; i < argc; i++)
 			if (!(set(argv[i], "fs", &fs) || set(argv[i], "n", &n) || set(argv[i], "t_pre", &t_pre) ||
 			      set(argv[i], "A", &A) || set(argv[i], "fn", &fn) || set(argv[i], "zeta", &zeta) ||
 			      set(argv[i], "offset", &off) || set(argv[i], "drift", &drift) ||
 			      set(argv[i], "snr", &snr) || set(argv[i], "clip", &clip) ||
-			      set(argv[i], "jitter", &jit) || set(argv[i], "seed", &seed))) {
+			      set(argv[i], "jitter", &jit) || set(argv[i], "seed", &seed) ||
+			      set(argv[i], "rho", &rho))) {
 				fprintf(stderr, "whisker-gen: unknown key %s\n", argv[i]);
 				return 64;
 			}
-		synth_ringdown_p p = { fs, (size_t)n, t_pre, A, fn, zeta, off, drift, snr, clip, jit, (uint64_t)seed };
+		if (!(rho >= 0 && rho < 1)) {
+			fprintf(stderr, "whisker-gen: rho must lie in [0, 1)\n");
+			return 64;
+		}
+		synth_ringdown_p p = { fs, (size_t)n, t_pre, A, fn, zeta, off, drift, snr, clip, jit, (uint64_t)seed, rho };
 		double *t = malloc(p.n * sizeof *t), *y = malloc(p.n * sizeof *y);
 		if (!t || !y)
 			return 71;
@@ -319,6 +324,8 @@ int main(int argc, char **argv)
 		       fn, zeta, synth_sigma(&p), synth_wd(&p), synth_wd(&p) / (2 * M_PI));
 		printf("# truth: A = %.17g rad, offset = %.17g rad, drift = %.17g rad/s, SNR = %g dB (RMS), clip = %g, jitter = %g\n",
 		       A, off, drift, snr, clip, jit);
+		if (rho > 0)
+			printf("# truth: the noise is first-order autoregressive, lag-1 correlation rho = %g\n", rho);
 		printf("t[s],theta[rad]\n");
 		for (size_t i = 0; i < p.n; i++)
 			printf("%.9g,%.9g\n", t[i], y[i]);
