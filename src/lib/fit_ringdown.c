@@ -3602,8 +3602,8 @@ static whisker_status rd_from_check(const rd_fit *C, whisker_error *err)
 	gain *= (1 - rho) / (1 + rho);
 	if (sb > P->i0 && rd_hold_wins(C, gain))
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
-		                    "--from %.6g s starts before the free decay: from it to t = %.6g s the record is a straight line (a hold, a ramp, or the baseline before a kick: a fit better by %.3g residual variances), not a free decay: set --from at the release",
-		                    C->t[P->i0], C->t[sb], gain);
+		                    "--from %.6g s starts before the free decay: from t = %.6g s to t = %.6g s the record is a straight line (a hold, a ramp, or the baseline before a kick: a fit better by %.3g residual variances), not a free decay: set --from at the release",
+		                    C->o->t_from, C->t[P->i0], C->t[sb], gain);
 	return WHISKER_OK;
 }
 
