@@ -2615,15 +2615,21 @@ static double rd_resid_rho(const rd_fit *C)
  * sinusoid's parameters over white noise of the same variance: for lag-1
  * correlation rho (first-order autoregressive noise), the noise's
  * spectral density at fd, (1 - rho^2) / (1 - 2 rho cos(wd dt) + rho^2),
- * where that exceeds 1, else 1 (*rho: the residuals' rho). */
+ * where that exceeds 1, else 1. */
+static double rd_ar1_gain(const rd_fit *C, double rho)
+{
+	if (!(rho > 0))
+		return 1;
+	double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
+	double g = (1 - rho * rho) / (1 - 2 * rho * c + rho * rho);
+	return g > 1 ? g : 1;
+}
+
+/* rd_ar1_gain at the residuals' own rho (into *rho). */
 static double rd_colour_gain(const rd_fit *C, double *rho)
 {
 	*rho = rd_resid_rho(C);
-	if (!(*rho > 0))
-		return 1;
-	double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
-	double g = (1 - *rho * *rho) / (1 - 2 * *rho * c + *rho * *rho);
-	return g > 1 ? g : 1;
+	return rd_ar1_gain(C, *rho);
 }
 
 #define RD_RHO_MAXN 20000 /* the fit's share of correlated noise: windows  */
@@ -2641,9 +2647,9 @@ static double rd_colour_gain(const rd_fit *C, double *rho)
  * rho^|i-k|), A = J^T R S J = (1 + rho^2) / (2 rho) (M - H) + rho H
  * (S the symmetric lag-1 shift, ends aside), B = J^T S J.  The rho whose
  * expected ratio matches the observed r (bisection) is returned, *share
- * the fit's share tr(H^-1 M) of the noise variance; r where that fails
- * or the window is longer than RD_RHO_MAXN (*share = np). */
-static double rd_rho_unbiased(const rd_fit *C, double r, double *share)
+ * the fit's share tr(H^-1 M) of the noise variance (Hi: H^-1); r where
+ * that fails or the window is longer than RD_RHO_MAXN (*share = np). */
+static double rd_rho_unbiased(const rd_fit *C, const double *Hi, double r, double *share)
 {
 	const rd_prob *P = &C->P;
 	int np = P->np;
@@ -2657,7 +2663,7 @@ static double rd_rho_unbiased(const rd_fit *C, double r, double *share)
 		free(brk);
 		return r;
 	}
-	double B[FIT_MAXP * FIT_MAXP] = { 0 }, Hi[FIT_MAXP * FIT_MAXP];
+	double B[FIT_MAXP * FIT_MAXP] = { 0 };
 	size_t m = 0;
 	int run = 0;
 	for (size_t i = P->i0; i < P->i1 && m < P->nobs; i++) {
@@ -2674,11 +2680,6 @@ static double rd_rho_unbiased(const rd_fit *C, double r, double *share)
 					B[a * np + b] += 0.5 * (j[a] * j[b - np] + j[a - np] * j[b]);
 		run = 1;
 		m++;
-	}
-	if (fit_spd_inverse(C->H, np, Hi)) {
-		free(J);
-		free(brk);
-		return r;
 	}
 	double HB[FIT_MAXP * FIT_MAXP] = { 0 };
 	for (int a = 0; a < np; a++)
@@ -2748,12 +2749,10 @@ static whisker_status rd_covariance(rd_fit *C, whisker_error *err)
 	double rho, g = rd_colour_gain(C, &rho);
 	if (rho > 0) {
 		/* the rho and variance of the noise, not of the residuals */
-		double share, r = rd_rho_unbiased(C, rho, &share);
+		double share, r = rd_rho_unbiased(C, C->cov, rho, &share);
 		if (r > rho) {
-			double c = C->P.expo ? 1 : cos(C->p[PW] * C->P.dt);
-			double g2 = (1 - r * r) / (1 - 2 * r * c + r * r);
 			rho = r;
-			g = g2 > 1 ? g2 : 1;
+			g = rd_ar1_gain(C, r);
 			s2 = 2 * C->F / ((double)C->P.nobs - share);
 		}
 	}

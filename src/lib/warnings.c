@@ -447,6 +447,21 @@ static const fitted_range fitted[] = {
 		  { 1e-3, "is the voltage column in mV? write v[mV]" } } },
 };
 
+/* One more W16 finding, one: appended to a W16 already given (its text
+ * kept to 99 characters, one's to width; the W16 severe where it was or
+ * where severe says so), else the W16 itself, severe as severe says. */
+static void w16_add(whisker_warnings *w, int severe, int width, const char *one)
+{
+	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
+		char prev[sizeof w->text[0]];
+		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
+		whisker_warn(w, WHISKER_W16, severe || ((w->severe >> WHISKER_W16) & 1),
+		             "%.99s; %.*s", prev, width, one);
+	} else {
+		whisker_warn(w, WHISKER_W16, severe, "%s", one);
+	}
+}
+
 /* "0.065 Hz", "5 kHz", "3602 N m/rad", "1.2e-04" */
 static void show_fitted(double v, const char *unit, char *buf, size_t size)
 {
@@ -478,13 +493,7 @@ void whisker_warn_fitted(whisker_warnings *w, int what, double value)
 	show_fitted(r->hi, r->unit, hi, sizeof hi);
 	snprintf(one, sizeof one, "%s %s is implausible for a whisker sensor (plausible %s..%s)%s%s",
 	         r->name, val, lo, hi, hint ? ": " : "", hint ? hint : "");
-	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
-		char prev[sizeof w->text[0]];
-		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
-		whisker_warn(w, WHISKER_W16, 1, "%.99s; %.99s", prev, one);
-	} else {
-		whisker_warn(w, WHISKER_W16, 1, "%s", one);
-	}
+	w16_add(w, 1, 99, one);
 }
 
 /* W16 on a program option with a physical unit that is not a design
@@ -550,13 +559,7 @@ void whisker_warn_option(whisker_warnings *w, const char *name, double v)
 	snprintf(one, sizeof one, "--%s %s: %s%s%s%s%s%s%s", name, val,
 	         o->r.lo > 0 ? "outside " : "above ", o->r.lo > 0 ? lo : "", o->r.lo > 0 ? ".." : "", hi,
 	         has_fix ? "; did you mean " : "", has_fix ? fix : "", has_fix ? "?" : "");
-	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
-		char prev[sizeof w->text[0]];
-		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
-		whisker_warn(w, WHISKER_W16, (w->severe >> WHISKER_W16) & 1, "%.99s; %.99s", prev, one);
-	} else {
-		whisker_warn(w, WHISKER_W16, 0, "%s", one);
-	}
+	w16_add(w, 0, 99, one);
 }
 
 /* W16 for the time axis of a record: a sample step of many natural
@@ -579,13 +582,7 @@ void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
 	         step, step * fn, fn, span,
 	         unit_given ? "check the time column's unit" :
 	         "time read as s (no unit in its header); if ms, write t[ms]");
-	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
-		char prev[sizeof w->text[0]];
-		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
-		whisker_warn(w, WHISKER_W16, (w->severe >> WHISKER_W16) & 1, "%.99s; %.199s", prev, one);
-	} else {
-		whisker_warn(w, WHISKER_W16, 0, "%s", one);
-	}
+	w16_add(w, 0, 199, one);
 }
 
 /* W16 for a voltage column: flex-sensor bridges and their amplifiers
@@ -614,11 +611,5 @@ void whisker_warn_log_voltage(whisker_warnings *w, const char *name, const doubl
 		snprintf(one, sizeof one, "%.40s up to %.4g V is implausible for a flex-sensor output "
 		         "(plausible up to %g V): is the voltage column in mV? write %.40s[mV]", name, top,
 		         WHISKER_V_PLAUSIBLE_MAX, name);
-	if (!w->notext && (w->mask & (1u << WHISKER_W16)) && w->text[WHISKER_W16][0]) {
-		char prev[sizeof w->text[0]];
-		snprintf(prev, sizeof prev, "%s", w->text[WHISKER_W16]);
-		whisker_warn(w, WHISKER_W16, 1, "%.99s; %.199s", prev, one);
-	} else {
-		whisker_warn(w, WHISKER_W16, 1, "%s", one);
-	}
+	w16_add(w, 1, 199, one);
 }
