@@ -379,6 +379,64 @@ static double noise_of(const double *y, size_t i0, size_t i1)
 	return select_kth(buf, k, k / 2) / (0.67449 * sqrt(6.0));
 }
 
+/* Noise standard deviation over a lag of L samples: the MAD, about its
+ * median, of e_i = y[i + L] - r y[i], r >= 0 the least-squares ratio of
+ * the two, scaled by sqrt(1 + r^2).  With L one period of a ring-down, a
+ * decaying oscillation (y[i + L] = e^(-sigma P) y[i]) mostly drops out,
+ * so does a drift's constant step; noise correlated over fewer than L
+ * samples counts in full, where second differences see only its
+ * high-frequency part (first-order autoregressive noise of lag-1
+ * correlation 0.9 reads 0.26 x its sd in them). */
+static double noise_lag(const double *y, size_t i0, size_t i1, size_t L)
+{
+	if (L < 1 || i1 < i0 + L + 8)
+		return NAN;
+	size_t m = i1 - i0 - L, step = m > 4001 ? m / 4001 : 1, k = 0;
+	double buf[4002], a[4002], sab = 0, saa = 0, ma = 0, mb = 0;
+	for (size_t i = i0; i + L < i1 && k < 4001; i += step) {
+		a[k] = y[i];
+		buf[k] = y[i + L];
+		ma += a[k];
+		mb += buf[k];
+		k++;
+	}
+	ma /= (double)k;
+	mb /= (double)k;
+	for (size_t j = 0; j < k; j++) {
+		sab += (a[j] - ma) * (buf[j] - mb);
+		saa += (a[j] - ma) * (a[j] - ma);
+	}
+	double r = saa > 0 && sab > 0 ? sab / saa : 0;
+	for (size_t j = 0; j < k; j++)
+		buf[j] -= r * a[j];
+	double med = select_kth(buf, k, k / 2);
+	for (size_t j = 0; j < k; j++)
+		buf[j] = fabs(buf[j] - med);
+	return select_kth(buf, k, k / 2) / (0.67449 * sqrt(1 + r * r));
+}
+
+/* Standard deviation of y about its least-squares line over [i0, i1),
+ * from the MAD. */
+static double spread_line(const double *t, const double *y, size_t i0, size_t i1)
+{
+	size_t m = i1 - i0, step = m > 4001 ? m / 4001 : 1, k = 0;
+	double buf[4002], st = 0, sy = 0, stt = 0, sty = 0, tm = t[i0];
+	if (m < 8)
+		return NAN;
+	for (size_t i = i0; i < i1; i++) {
+		double x = t[i] - tm;
+		st += x; sy += y[i]; stt += x * x; sty += x * y[i];
+	}
+	double n = (double)m, den = n * stt - st * st;
+	double b1 = den > 0 ? (n * sty - st * sy) / den : 0, b0 = (sy - b1 * st) / n;
+	for (size_t i = i0; i < i1 && k < 4001; i += step)
+		buf[k++] = y[i] - (b0 + b1 * (t[i] - tm));
+	double med = select_kth(buf, k, k / 2);
+	for (size_t j = 0; j < k; j++)
+		buf[j] = fabs(buf[j] - med);
+	return select_kth(buf, k, k / 2) / 0.67449;
+}
+
 /* FFTW's plans, one per power-of-two length 2^k (made on first use and
  * kept: making one computes its twiddle factors, which would cost more
  * than the transform).  FFTW's planner is not thread-safe, the execution
@@ -787,6 +845,9 @@ typedef struct {
 	size_t s0;                 /* first start, inside the free decay      */
 	size_t *lpk, nlpk;         /* peaks of the big lobes                   */
 	double noise_w;            /* noise sd over the window's second half  */
+	double noise_lobe;         /* noise sd the lobes must beat, and the   */
+	size_t lag;                /* period in samples it was read over (0: */
+	                           /* noise_w; rd_noise_lobe)                */
 	size_t irel;               /* detected release (first free sample)    */
 	double base, noise;        /* tail median; noise standard deviation  */
 	double w;                  /* spectral estimate of wd, rad/s         */
@@ -989,7 +1050,7 @@ static double rd_lobe_spectrum(const rd_fit *C, size_t i0, double *sig, size_t *
 static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I)
 {
 	const double *y = C->y, *t = C->t;
-	double h = RD_LOBE_HYST * C->noise;
+	double h = RD_LOBE_HYST * C->noise_lobe;
 	size_t cap = 64, nl = 0, w0 = C->w0, w1 = C->w1, res = (size_t)-1;
 	rd_lobe *L = malloc(cap * sizeof *L);
 	int state = 0;
@@ -1027,7 +1088,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 		double sxx = sw > 0 ? stt - st * st / sw : 0;
 		double se_b1 = sw > 3 && sxx > 0 ? sqrt(ss_line / (sw - 2) / sxx) : INFINITY;
 		if (!(sw > 3 && (ss_line < 0.5 * ss_med || fabs(b1) > RD_LOBE_SLOPE_SE * se_b1) &&
-		      ss_line / sw < RD_LOBE_QUIET * C->noise * C->noise)) {
+		      ss_line / sw < RD_LOBE_QUIET * C->noise_lobe * C->noise_lobe)) {
 			b0 = C->base;
 			b1 = 0;
 		}
@@ -1036,7 +1097,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 	 * above the 6 sd a lobe needs: the lobes of a centred moving average
 	 * over ~1/12 of the spectrum's period (its noise sd falls as the
 	 * root of the width, the swing hardly) */
-	double nsd = C->noise;
+	double nsd = C->noise_lobe;
 	double *ys = NULL;
 	{
 		double big_raw = 0;
@@ -1044,9 +1105,9 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 			if (!(C->clip && C->clip[i]))
 				big_raw = fmax(big_raw, fabs(y[i] - (b0 + b1 * t[i])));
 		size_t hw = 0;
-		if (big_raw < RD_LOBE_POOR * C->noise && hw_set != (size_t)-1) {
+		if (big_raw < RD_LOBE_POOR * C->noise_lobe && hw_set != (size_t)-1) {
 			hw = hw_set;
-		} else if (big_raw < RD_LOBE_POOR * C->noise) {
+		} else if (big_raw < RD_LOBE_POOR * C->noise_lobe) {
 			whisker_status st2 = WHISKER_OK;
 			double sig;
 			/* a replicate (rd_bootstrap_full): the fit's wd */
@@ -1073,6 +1134,13 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 				ys[i] = sum / (double)(b - a);
 			}
 			nsd = C->noise / sqrt(2.0 * (double)hw + 1);
+			/* correlated noise averages down less: as it reads in
+			 * the average itself */
+			if (C->lag) {
+				double nq = noise_lag(ys, w0 + (w1 - w0) / 2, w1, C->lag);
+				if (nq > nsd)
+					nsd = nq;
+			}
 			y = ys;
 			h = RD_LOBE_HYST * nsd;
 		}
@@ -1188,7 +1256,7 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 			break;
 		if (L[k].peak >= RD_LOBE_BIG * big && L[k - 1].dwell <= RD_LOBE_LONG * ref &&
 		    L[k].peak > RD_LOBE_GROW * L[k - 1].peak &&
-		    L[k].peak - L[k - 1].peak > RD_LOBE_SIG * C->noise) {
+		    L[k].peak - L[k - 1].peak > RD_LOBE_SIG * C->noise_lobe) {
 			pick = k;
 			break;
 		}
@@ -1298,6 +1366,59 @@ static void rd_set_start(rd_fit *C, size_t i0)
 	C->r->fs = 1 / P->dt;
 }
 
+#define RD_COLOUR_READ 1.3 /* correlated noise: reads 1.3 x over a period  */
+#define RD_COLOUR_RAW 1.2  /* ... and the spread is that noise's (no ring) */
+#define RD_COLOUR_LAG 4    /* ... of 4 samples or more                    */
+#define RD_COLOUR_SPAN 8   /* ... over 8 periods or more                  */
+#define RD_COLOUR_STEADY 1.4 /* ... as much in both halves of those         */
+
+/* C->noise_lobe and C->lag, the noise the lobes of the first start must
+ * beat: second differences see only the high-frequency part of correlated
+ * noise, and the slow swings of such noise after a kick passed for held
+ * lobes (a 64.7 Hz kick at 5 kHz, 20 dB, rho 0.9, followed by 1.2 s of
+ * it: the first start fell late in the record and 35 of 40 seeded
+ * records were refused).  Where the window's second half holds
+ * RD_COLOUR_SPAN periods (of the window's spectrum peak; a replicate's
+ * wd) of noise alone, its noise over one period (noise_lag) reads
+ * RD_COLOUR_READ x the second-difference value or more, agrees with its
+ * spread about a line within RD_COLOUR_RAW (a ring, a hold or a ramp
+ * there leaves the two apart) and alike in both halves of it: that
+ * noise, else the second-difference value (lag 0).  -1: out of memory. */
+static int rd_noise_lobe(rd_fit *C)
+{
+	size_t w0 = C->w0, w1 = C->w1;
+	double dt = (C->t[w1 - 1] - C->t[w0]) / (double)(w1 - w0 - 1), w = 0;
+	C->noise_lobe = C->noise;
+	C->lag = 0;
+	if (C->seed) {
+		w = fabs(C->seed[PW]);
+	} else {
+		whisker_status st = WHISKER_OK;
+		size_t hw;
+		double sig;
+		w = rd_lobe_spectrum(C, w0, &sig, &hw, &st);
+		if (st == WHISKER_ENOMEM)
+			return -1;
+		if (st)
+			w = 0;
+	}
+	if (!(w > 0 && dt > 0))
+		return 0;
+	double L = 2 * M_PI / w / dt;
+	size_t i0 = w0 + (w1 - w0) / 2, im = i0 + (w1 - i0) / 2;
+	if (!(L >= RD_COLOUR_LAG && L * RD_COLOUR_SPAN <= (double)(w1 - i0)))
+		return 0;
+	size_t lag = (size_t)(L + 0.5);
+	double nl = noise_lag(C->y, i0, w1, lag), raw = spread_line(C->t, C->y, i0, w1);
+	double na = noise_lag(C->y, i0, im, lag), nb = noise_lag(C->y, im, w1, lag);
+	if (nl > RD_COLOUR_READ * C->noise && raw < RD_COLOUR_RAW * nl && nl < RD_COLOUR_RAW * raw &&
+	    na < RD_COLOUR_STEADY * nb && nb < RD_COLOUR_STEADY * na) {
+		C->noise_lobe = nl;
+		C->lag = lag;
+	}
+	return 0;
+}
+
 /* Free decay, first start: after the last held lobe (rd_lobe_start;
  * extended back to the release later, rd_extend), or from --from. */
 static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
@@ -1319,6 +1440,8 @@ static whisker_status rd_free_decay(rd_fit *C, whisker_error *err)
 		if (!(C->noise > 0))
 			C->noise = RD_NOISE_FLOOR * C->range;
 		C->noise_w = C->noise;
+		if (rd_noise_lobe(C) < 0)
+			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
 		ia = rd_lobe_start(C, &nomem);
 		if (nomem)
 			return whisker_fail(err, WHISKER_ENOMEM, NULL, 0, NULL, "out of memory");
