@@ -555,9 +555,13 @@ static int stdout_status(const cli *c)
 }
 
 /* A separate argument that is an option (--name, -x), not a value: "-"
- * (standard input) and negative numbers (-0.1, -.5, -3mm) are values. */
+ * (standard input) and negative numbers (-0.1, -.5, -3mm, -inf, -nan:
+ * the number parser names what is wrong with them) are values. */
 static int looks_like_option(const char *a)
 {
+	if (a[0] == '-' && (strcasecmp(a + 1, "inf") == 0 || strcasecmp(a + 1, "infinity") == 0 ||
+	                    strcasecmp(a + 1, "nan") == 0))
+		return 0;
 	return a[0] == '-' && ((a[1] == '-' && a[2]) || isalpha((unsigned char)a[1]));
 }
 

@@ -32,6 +32,9 @@ expect_fail 64 "option --step needs a value (\"--duration\" is an option) (try '
 expect_fail 64 "option --lowpass needs a value" "whisker-calib: the same rule" -- \
 	"$C" apply --lowpass --causal cal.csv "$DATA/stream-ef10.csv"
 expect_fail 64 "option --length needs a value" "whisker-design: the same rule" -- "$D" --length -x
+# -inf and -nan are numbers the parser refuses, not options
+expect_fail 64 "--length: \"-inf\": not a number" "--length -inf: refused as a number" -- "$D" --length -inf
+expect_fail 64 "--theta0: \"-NaN\": not a number" "--theta0 -NaN: refused as a number" -- "$S" $P --step 1 --theta0 -NaN --duration 0.01
 # negative numbers and "-" (standard input) are values
 "$S" $P --step 1 --theta0 -0.01 --duration 0.01 --rate 100 >neg.csv 2>/dev/null
 is_eq "$(csv_get neg.csv theta)" -0.01 "--theta0 -0.01 is a value"
