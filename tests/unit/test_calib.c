@@ -730,8 +730,44 @@ static void test_record(void)
 	unlink(pj);
 }
 
+/* u of a noise SD against the spread of SDs of seeded normal records:
+ * 4000 records of n samples, sd 2e-5; the SD of their SDs must match
+ * whisker_noise_sd_u's mean sd/sqrt(2 (n - 1)) within 5 % at n = 50 and
+ * 3 % at n = 1000 (the exact sd of an SD, sigma sqrt(1 - c4^2), differs
+ * from the first-order value by 0.5 % at n = 50; the spread's own
+ * sampling sd over 4000 records is 1.1 %). */
+static void test_noise_u(void)
+{
+	ok(isnan(whisker_noise_sd_u(1, 1)) && isnan(whisker_noise_sd_u(1, 0)), "u of a noise SD: NAN below 2 samples");
+	ok(fabs(whisker_noise_sd_u(2e-5, 201) - 1e-6) < 1e-18, "u of a noise SD: sd/sqrt(2 (n - 1)) = 1e-6 at n = 201");
+	static const size_t ns[] = { 50, 1000 };
+	static const double tol[] = { 0.05, 0.03 };
+	for (int k = 0; k < 2; k++) {
+		size_t n = ns[k];
+		double *v = malloc(n * sizeof *v), s1 = 0, s2 = 0, mean, sd, u = 0;
+		whisker_rng g;
+		whisker_error e;
+		whisker_rng_seed(&g, 17 + (uint64_t)k);
+		const int R = 4000;
+		for (int r = 0; r < R; r++) {
+			for (size_t i = 0; i < n; i++)
+				v[i] = 0.1 + 2e-5 * whisker_rng_normal(&g);
+			whisker_noise_sd(v, n, &mean, &sd, &e);
+			s1 += sd;
+			s2 += sd * sd;
+			u += whisker_noise_sd_u(sd, n);
+		}
+		double m = s1 / R, spread = sqrt((s2 - R * m * m) / (R - 1));
+		u /= R;
+		ok(fabs(spread / u - 1) < tol[k], "u of a noise SD, n = %zu: spread of 4000 SDs %.4g, mean u %.4g (within %g %%)",
+		   n, spread, u, 100 * tol[k]);
+		free(v);
+	}
+}
+
 int main(void)
 {
+	test_noise_u();
 	test_t_quantile();
 	test_bench();
 	test_tow();

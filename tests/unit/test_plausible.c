@@ -307,6 +307,29 @@ int main(void)
 		c.speed_lo = NAN;
 		ok(whisker_calib_outside(&c, &inv, 50, 100) == WHISKER_CALIB_INSIDE, "no speed range: not checked");
 	}
+	/* W16 for a voltage column beyond WHISKER_V_PLAUSIBLE_MAX (a log in
+	 * mV read as volts): severe, naming the column and the unit to write;
+	 * a 12 V bridge, NAN samples and no column raise none */
+	{
+		double v[4] = { 0.5, 12, NAN, -3 };
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_voltage(&w, "v", v, 4, 0);
+		ok(!has(&w, WHISKER_W16), "voltage up to 12 V: no W16");
+		v[3] = -50;
+		whisker_warn_log_voltage(&w, "v", v, 4, 0);
+		ok(!has(&w, WHISKER_W16), "voltage at -50 V (the limit): no W16");
+		v[3] = -812;
+		whisker_warn_log_voltage(&w, "v_out", v, 4, 0);
+		ok(has(&w, WHISKER_W16) && (w.severe >> WHISKER_W16 & 1) && strstr(w.text[WHISKER_W16], "v_out up to 812 V") &&
+		   strstr(w.text[WHISKER_W16], "write v_out[mV]"), "voltage 812 V, no unit: severe W16 \"%s\"", w.text[WHISKER_W16]);
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_voltage(&w, NULL, v, 4, 1);
+		ok(has(&w, WHISKER_W16) && (w.severe >> WHISKER_W16 & 1) && strstr(w.text[WHISKER_W16], "check the voltage column's unit") &&
+		   !strstr(w.text[WHISKER_W16], "[mV]"), "voltage 812 V with a unit given: check the unit \"%s\"", w.text[WHISKER_W16]);
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_voltage(&w, "v", NULL, 4, 0);
+		ok(!has(&w, WHISKER_W16), "no voltage column: no W16");
+	}
 	{
 		size_t nr = 0, nm = check_manual();
 		double lo, hi;
