@@ -1967,6 +1967,16 @@ double whisker_noise_sd_u(double sd, size_t n);
 void whisker_warn_log_voltage(whisker_warnings *w, const char *name, const double *v,
                               size_t n, int unit_given);
 
+/* The angles of a log (theta, n samples, rad): W16 (severe) beyond
+ * WHISKER_ANGLE_PLAUSIBLE_MAX, no whisker in a membrane turns that far
+ * and a log in degrees or mrad read as radians does (the unit to write
+ * named when unit_given is 0); else W04 (whisker_warn_angle) where they
+ * reach beyond theta_max or the tested linear range.  name: the column's
+ * header name; context: where (may be NULL). */
+#define WHISKER_ANGLE_PLAUSIBLE_MAX 1.5707963267948966
+void whisker_warn_log_angle(whisker_warnings *w, const char *name, const double *theta,
+                            size_t n, int unit_given, const char *context, double theta_max);
+
 #ifdef __cplusplus
 }
 #endif

@@ -457,6 +457,11 @@ static whisker_status fit_scale_file(options *o, const whisker_design *d, const 
 		st = whisker_fit_scale(k->v[0], k->v[1], has_phase ? k->ph : NULL, k->n, &so, s, err);
 		st = whisker_log_locate(&k->log, st, err);
 	}
+	/* degrees or mrad read as radians (W16), or a log past the linear
+	 * range or max-angle (W04): K is then not the small-angle stiffness */
+	if (!st)
+		whisker_warn_log_angle(&s->warn, k->log.header[0], k->v[0], k->n,
+		                       (int)(k->log.unit_given & 1), "in the scale log", d->sens.theta_max);
 	return st;
 }
 

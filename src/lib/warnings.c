@@ -585,6 +585,39 @@ void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
 	w16_add(w, 0, 199, one);
 }
 
+/* W16 for an angle column beyond a quarter turn: degrees or mrad read as
+ * radians (the first of the two that brings the angles within range is
+ * suggested); W04 otherwise (whisker_warn_angle). */
+void whisker_warn_log_angle(whisker_warnings *w, const char *name, const double *theta,
+                            size_t n, int unit_given, const char *context, double theta_max)
+{
+	char one[300];
+	double top = 0;
+
+	if (!theta)
+		return;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(theta[i]) && fabs(theta[i]) > top)
+			top = fabs(theta[i]);
+	if (!name || !*name)
+		name = "angle";
+	if (!(top > WHISKER_ANGLE_PLAUSIBLE_MAX)) {
+		whisker_warn_angle(w, name, top, context, theta_max);
+		return;
+	}
+	const char *unit = top * M_PI / 180 <= WHISKER_ANGLE_PLAUSIBLE_MAX ? "deg" :
+	                   top * 1e-3 <= WHISKER_ANGLE_PLAUSIBLE_MAX ? "mrad" : NULL;
+	if (unit_given || !unit)
+		snprintf(one, sizeof one, "%.40s up to %.4g rad is implausible for a whisker in a membrane "
+		         "(plausible up to %.4g rad, a quarter turn): check the angle column's unit", name, top,
+		         WHISKER_ANGLE_PLAUSIBLE_MAX);
+	else
+		snprintf(one, sizeof one, "%.40s up to %.4g rad is implausible for a whisker in a membrane "
+		         "(plausible up to %.4g rad, a quarter turn): is the angle column in %s? write %.40s[%s]",
+		         name, top, WHISKER_ANGLE_PLAUSIBLE_MAX, unit, name, unit);
+	w16_add(w, 1, 199, one);
+}
+
 /* W16 for a voltage column: flex-sensor bridges and their amplifiers
  * give volts to some tens of volts; a log beyond WHISKER_V_PLAUSIBLE_MAX
  * is one in mV read as volts (C or a 1000 times too large, inside their

@@ -72,4 +72,36 @@ is_rel "$(csv_get b.csv u_K_load)" "$2" 1e-9 "u_K_load through the origin"
 set -- $(ols unload.csv 0); is_rel "$(csv_get b.csv K_unload)" "$1" 1e-12 "K_unload through the origin"
 "$F" scale br.csv >b1.csv 2>/dev/null
 set -- $(ols load.csv 1); is_rel "$(csv_get b1.csv K_load)" "$1" 1e-12 "K_load with the intercept"
+# angles in degrees or mrad without a unit were read as radians: K 57 x
+# or 1000 x too small, exit 0, no warning; now W16 (severe) names the
+# unit to write, and a log past the linear range or max-angle gets W04
+S="$WHISKER_TOP/data/scale-ef10.csv"
+"$F" scale --columns K "$S" >k0.csv 2>/dev/null
+awk -F, 'NR <= 4 || /^#/ { next } NR == 5 { print "angle,load[g],phase"; next } { printf "%.6f,%s,%s\n", $1 * 180 / 3.141592653589793, $2, $3 }' "$S" >deg.csv
+"$F" scale --columns K,warnings deg.csv >kd.csv 2>kd.err
+ok $? "degrees without a unit: still fitted (exit 0)"
+grep -q 'W16 (severe): angle up to 15.47 rad is implausible .*is the angle column in deg? write angle\[deg\]' kd.err
+ok $? "  W16 (severe) names angle[deg]: $(head -c 200 kd.err)"
+sed '1s/^angle,/angle[deg],/' deg.csv >deg2.csv
+"$F" scale --columns K,warnings deg2.csv >kd2.csv 2>kd2.err
+is_rel "$(csv_get kd2.csv K)" "$(csv_get k0.csv K)" 1e-5 "angle[deg]: K as the radian log's (6-digit cells)"
+[ ! -s kd2.err ]; ok $? "  angle[deg]: no warning ($(head -c 120 kd2.err))"
+awk -F, 'NR <= 5 || /^#/ { next } { printf "%.3f,%s,%s\n", $1 * 1000, $2, $3 }' "$S" | sed '1i angle,load[g],phase' >mrad.csv
+"$F" scale --strict mrad.csv >/dev/null 2>km.err
+[ $? -eq 1 ] && grep -q 'is the angle column in mrad? write angle\[mrad\]' km.err
+ok $? "mrad without a unit: --strict refuses, W16 names angle[mrad]: $(head -c 160 km.err)"
+sed '1s/^angle,/angle[rad],/' mrad.csv >mrad2.csv
+"$F" scale mrad2.csv >/dev/null 2>km2.err
+grep -q "check the angle column's unit" km2.err && ! grep -q 'write angle' km2.err
+ok $? "  with the unit rad written: check the unit ($(head -c 160 km2.err))"
+awk -F, 'NR <= 5 || /^#/ { next } { printf "%.6f,%s,%s\n", $1 * 0.6 / 0.27, $2, $3 }' "$S" | sed '1i angle[rad],load[g],phase' >wide.csv
+"$F" scale wide.csv >/dev/null 2>kw.err
+grep -q 'W04 (severe): angle = 0.6 rad in the scale log exceeds max-angle 0.27 rad' kw.err
+ok $? "a log to 0.6 rad: W04 beyond max-angle ($(head -c 160 kw.err))"
+"$F" scale --max-angle 1 wide.csv >/dev/null 2>kw2.err
+grep -q 'W04: angle = 0.6 rad in the scale log beyond the tested linear range' kw2.err
+ok $? "  with --max-angle 1: W04 beyond the linear range ($(head -c 160 kw2.err))"
+"$F" scale "$S" >/dev/null 2>k0.err
+[ ! -s k0.err ]; ok $? "the shipped log (to 0.27 rad): no warning"
+
 done_testing

@@ -330,6 +330,43 @@ int main(void)
 		whisker_warn_log_voltage(&w, "v", NULL, 4, 0);
 		ok(!has(&w, WHISKER_W16), "no voltage column: no W16");
 	}
+	/* angles beyond a quarter turn: W16 (severe) naming deg or mrad;
+	 * below it W04 past max-angle (severe) or 0.27 rad */
+	{
+		double th[3] = { 0, 0.1, 0.25 };
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, "in the scale log", 0.27);
+		ok(!w.mask, "angles to 0.25 rad, max-angle 0.27: no warning");
+		th[2] = 0.3;
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, "in the scale log", 0.5);
+		ok(has(&w, WHISKER_W04) && !(w.severe >> WHISKER_W04 & 1) && !has(&w, WHISKER_W16),
+		   "0.3 rad, max-angle 0.5: W04 beyond the linear range \"%s\"", w.text[WHISKER_W04]);
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, NULL, 0.27);
+		ok(has(&w, WHISKER_W04) && (w.severe >> WHISKER_W04 & 1), "0.3 rad, max-angle 0.27: W04 severe");
+		th[2] = -15.47;
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "theta", th, 3, 0, NULL, 0.27);
+		ok(has(&w, WHISKER_W16) && (w.severe >> WHISKER_W16 & 1) && !has(&w, WHISKER_W04) &&
+		   strstr(w.text[WHISKER_W16], "theta up to 15.47 rad") && strstr(w.text[WHISKER_W16], "write theta[deg]"),
+		   "15.47 rad, no unit: W16 names deg \"%s\"", w.text[WHISKER_W16]);
+		th[2] = 270;
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, NULL, 0.27);
+		ok(strstr(w.text[WHISKER_W16], "write angle[mrad]") != NULL, "270 rad, no unit: names mrad");
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 1, NULL, 0.27);
+		ok(strstr(w.text[WHISKER_W16], "check the angle column's unit") && !strstr(w.text[WHISKER_W16], "write"),
+		   "270 rad with its unit given: check the unit");
+		th[2] = 1e6;
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, NULL, 0.27);
+		ok(strstr(w.text[WHISKER_W16], "check the angle column's unit") != NULL, "1e6 rad: neither deg nor mrad fits");
+		th[2] = NAN;
+		memset(&w, 0, sizeof w);
+		whisker_warn_log_angle(&w, "angle", th, 3, 0, NULL, 0.27);
+		ok(!w.mask, "NAN samples are skipped");
+	}
 	{
 		size_t nr = 0, nm = check_manual();
 		double lo, hi;
