@@ -22,7 +22,7 @@ enum { OPT_ARM = CLI_OPT_PROG, OPT_FROM, OPT_TO, OPT_STIFF, OPT_UJ, OPT_UK, OPT_
        OPT_NOINT, OPT_SIGNAL, OPT_ANGLE, OPT_SCALEF, OPT_IMPULSEF, OPT_PLOT };
 
 static const cli_opt prog_opts[] = {
-	{ "arm", OPT_ARM, CLI_ARG_REQ, "LENGTH", "m", "moment arm of the scale reading (default 0.17)", "Fit options" },
+	{ "arm", OPT_ARM, CLI_ARG_REQ, "LENGTH", "m", "moment arm of the scale reading (default 0.17; a log's arm column instead)", "Fit options" },
 	{ "from", OPT_FROM, CLI_ARG_REQ, "TIME", "s", "start of the ring-down window (default: the free\n"
 	  "decay from the detected release, after the last contact;\n"
 	  "one inside a hold or before a kick is refused)", NULL },
@@ -45,6 +45,7 @@ typedef struct {
 	cli c;
 	const char *cmd;
 	double arm, from, to, K, uK, uJ;
+	int arm_given;
 	double uK_rel, uJ_rel;   /* --u-stiffness P%, --u-inertia P%: fractions (NAN: absolute) */
 	int drift, intercept;
 	const char *signal, *angle_col, *scale_file, *impulse_file, *plot;
@@ -77,7 +78,7 @@ static whisker_status option(cli *c, void *ctx, int key, const char *arg)
 {
 	options *o = ctx;
 	switch (key) {
-	case OPT_ARM: return positive(c, "arm", arg, "m", &o->arm, 0);
+	case OPT_ARM: o->arm_given = 1; return positive(c, "arm", arg, "m", &o->arm, 0);
 	case OPT_FROM: return cli_value(c, "from", arg, "s", &o->from);
 	case OPT_TO: return cli_value(c, "to", arg, "s", &o->to);
 	case OPT_STIFF: return positive(c, "stiffness", arg, "N m/rad", &o->K, 0);
@@ -250,7 +251,8 @@ static whisker_status phase_cell(const char *f, double *v, whisker_error *err)
 	return WHISKER_OK;
 }
 
-/* Scale log: angle (rad), torque (N m) from load/force/torque; phase. */
+/* Scale log: angle (rad), torque (N m) from load/force/torque; phase;
+ * the moment arm from its arm column (m) when it has one, else --arm. */
 static whisker_status read_scale(options *o, const char *path, cols *k, int *has_phase,
                                  whisker_error *err)
 {
@@ -258,19 +260,29 @@ static whisker_status read_scale(options *o, const char *path, cols *k, int *has
 		"reading", 1, "no column \"load\" (nor \"force\" or \"torque\")",
 		"several reading columns (load, force, torque): keep one"
 	};
-	const whisker_log_col c[5] = {
+	const whisker_log_col c[6] = {
 		/* sanity bounds (SI): a cell beyond is a slip of a digit or unit */
 		{ .name = "angle", .aliases = angle_alias, .override = o->angle_col, .si_unit = "rad", .required = 1, .max_abs = 1e3 },
 		{ .name = "load", .aliases = load_alias, .si_unit = "kg", .group = 1, .max_abs = 1e6 },
 		{ .name = "force", .si_unit = "N", .group = 1, .max_abs = 1e7 },
 		{ .name = "torque", .si_unit = "N m", .group = 1, .max_abs = 1e6 },
 		{ .name = "phase", .flags = WHISKER_LOG_TEXT, .parse = phase_cell },
+		{ .name = "arm", .si_unit = "m", .max_abs = 1e3 },
 	};
 	static const whisker_scale_kind kinds[] = { WHISKER_SCALE_LOAD, WHISKER_SCALE_FORCE,
 	                                            WHISKER_SCALE_TORQUE };
-	whisker_status st = read_log(o, path, c, 5, &rdg, 1, k, err);
+	whisker_status st = read_log(o, path, c, 6, &rdg, 1, k, err);
 	if (st)
 		return st;
+	const double *arm = k->log.col[5];
+	if (arm && o->arm_given)
+		return whisker_fail(err, WHISKER_EUSAGE, NULL, 0, NULL,
+		                    "%s has an arm column and --arm is given: keep one (the column gives each row's moment arm)",
+		                    path);
+	for (size_t i = 0; arm && i < k->n; i++)
+		if (!(arm[i] > 0))
+			return whisker_log_locate(&k->log, whisker_fail(err, WHISKER_EDATA, NULL, (long)i + 1, k->log.header[5],
+			                                               "the moment arm must be positive, got %g m", arm[i]), err);
 	*has_phase = k->log.column[4] >= 0;
 	k->ph = calloc(k->n ? k->n : 1, sizeof *k->ph);
 	if (!k->ph)
@@ -281,7 +293,7 @@ static whisker_status read_scale(options *o, const char *path, cols *k, int *has
 		if (!r)
 			continue;
 		for (size_t i = 0; i < k->n; i++)
-			r[i] = whisker_scale_torque(kinds[j - 1], r[i], o->arm);
+			r[i] = whisker_scale_torque(kinds[j - 1], r[i], arm ? arm[i] : o->arm);
 		k->v[1] = r;
 	}
 	for (size_t i = 0; *has_phase && i < k->n; i++)

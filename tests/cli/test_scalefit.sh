@@ -104,4 +104,17 @@ ok $? "  with --max-angle 1: W04 beyond the linear range ($(head -c 160 kw2.err)
 "$F" scale "$S" >/dev/null 2>k0.err
 [ ! -s k0.err ]; ok $? "the shipped log (to 0.27 rad): no warning"
 
+# an arm column (the moment arm of each row) was dropped as unused and
+# --arm (0.17 m) taken instead: 42 % high for a scale at 120 mm
+awk -F, '/^#/ { next } NR == 5 { print $0 ",arm[mm]"; next } { print $0 ",170" }' "$S" >arm170.csv
+"$F" scale --columns K arm170.csv >ka.csv 2>/dev/null
+is_rel "$(csv_get ka.csv K)" "$(csv_get k0.csv K)" 1e-12 "arm column of 170 mm: K as with --arm 0.17"
+# rows at 120 mm carry 17/12 the load for the same torque (loads not rounded)
+awk -F, '/^#/ { next } NR == 5 { print $0 ",arm[mm]"; next } NR % 2 { printf "%s,%.10g,%s,120\n", $1, $2 * 17 / 12, $3; next } { print $0 ",170" }' "$S" >armmix.csv
+"$F" scale --columns K armmix.csv >km.csv 2>/dev/null
+is_rel "$(csv_get km.csv K)" "$(csv_get k0.csv K)" 1e-9 "arm column of 120 and 170 mm by row: K as the single-arm log's (loads to 10 digits)"
+expect_fail 64 "has an arm column and --arm is given: keep one" "arm column and --arm: usage error" -- "$F" scale --arm 0.12 arm170.csv
+awk -F, 'NR == 8 { sub(/,170$/, ",0") } { print }' arm170.csv >arm0.csv
+expect_fail 65 "arm0.csv:8: column \"arm\": the moment arm must be positive, got 0 m" "an arm of 0: the line named" -- "$F" scale arm0.csv
+
 done_testing
