@@ -160,6 +160,8 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "module needs --scale FILE and --impulse FILE and no other FILE");
 	else if (!(o->arm > 0))
 		st = cli_bad(c, "--arm must be positive");
+	else if (!strcmp(o->cmd, "module") && (isfinite(o->K) || isfinite(o->uK) || isfinite(o->uK_rel)))
+		st = cli_bad(c, "--stiffness and --u-stiffness do nothing in module: K is the scale log's (they apply to impulse)");
 	else if (isfinite(o->uK_rel) && !isfinite(o->K))
 		st = cli_bad(c, "--u-stiffness %g%%: a relative uncertainty needs --stiffness", 100 * o->uK_rel);
 	else if (isfinite(o->uK) && !isfinite(o->K))

@@ -130,6 +130,11 @@ expect_fail 66 "cannot open" "missing file -> 66" -- "$F" impulse "$T/missing.cs
 expect_fail 64 "unknown subcommand" "unknown subcommand -> 64" -- "$F" frobnicate
 expect_fail 64 "missing subcommand" "no subcommand -> 64" -- "$F"
 expect_fail 64 "module needs --scale" "module without --impulse" -- "$F" module --scale "$DATA/scale-ef10.csv"
+# module takes K from the scale log: --stiffness was silently ignored
+expect_fail 64 "--stiffness and --u-stiffness do nothing in module" "module --stiffness: usage error" -- \
+	"$F" module --preset EF10 --medium water --scale "$DATA/scale-ef10.csv" --impulse "$DATA/impulse-ef10.csv" --stiffness 3
+expect_fail 64 "--stiffness and --u-stiffness do nothing in module" "module --stiffness --u-stiffness: usage error" -- \
+	"$F" module --preset EF10 --medium water --scale "$DATA/scale-ef10.csv" --impulse "$DATA/impulse-ef10.csv" --stiffness 3 --u-stiffness 5%
 expect_fail 64 "--arm" "--arm of the wrong dimension" -- "$F" scale --arm 3s "$DATA/scale-ef10.csv"
 expect_fail 64 "unknown option" "unknown option" -- "$F" scale --bogus
 
