@@ -211,6 +211,7 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 		r->u_n = whisker_implied_n(r->u_k1, o->E1, o->D, o->h);
 		whisker_warn_n_(&r->warn, "implied n", r->n);
 	}
+	#define SCALE_DOF_FEW 10 /* fewer degrees of freedom: W10 gives the t factor */
 	/* W10: fit quality (whisker(7), WARNINGS) */
 	char buf[300];
 	size_t k = 0;
@@ -222,6 +223,14 @@ whisker_status whisker_fit_scale(const double *theta, const double *T,
 		ADDW("%shysteresis %.3g %% of full scale > 5 %%", k ? "; " : "", r->hyst_pct);
 	if (o->intercept && t0_signif)
 		ADDW("%ssignificant intercept T0 = %.4g N m (t = %.3g)", k ? "; " : "", r->T0, r->t_T0);
+	/* u_K is a standard uncertainty with n - 2 (n - 1) degrees of
+	 * freedom: +-1.96 u_K covered K in 73..89 % of logs of 3..8 points */
+	{
+		double dof = (double)r->pooled.n - (o->intercept ? 2 : 1);
+		if (dof >= 1 && dof < SCALE_DOF_FEW)
+			ADDW("%sonly %zu points (%g degrees of freedom): the 95 %% interval of K is +-%.3g u_K, not +-1.96 u_K",
+			     k ? "; " : "", r->pooled.n, dof, whisker_t_quantile(0.95, dof));
+	}
 #undef ADDW
 	if (k)
 		whisker_warn(&r->warn, WHISKER_W10, 0, "%s: do not trust the fit", buf);

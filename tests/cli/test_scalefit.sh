@@ -104,6 +104,22 @@ ok $? "  with --max-angle 1: W04 beyond the linear range ($(head -c 160 kw2.err)
 "$F" scale "$S" >/dev/null 2>k0.err
 [ ! -s k0.err ]; ok $? "the shipped log (to 0.27 rad): no warning"
 
+# u_K of a short log has few degrees of freedom: +-1.96 u_K covered K in
+# 73..89 % of logs of 3..8 points; W10 gives the t factor (Student t,
+# 97.5 % quantile: 3.182 at 3 degrees of freedom, 2.306 at 8)
+awk 'NR <= 10' "$S" >s5.csv
+"$F" scale s5.csv >/dev/null 2>s5.err
+grep -q 'W10: only 5 points (3 degrees of freedom): the 95 % interval of K is +-3.18 u_K' s5.err
+ok $? "5 points: W10 gives +-3.18 u_K ($(head -c 150 s5.err))"
+awk 'NR <= 15' "$S" >s10.csv
+"$F" scale s10.csv >/dev/null 2>s10.err
+grep -q 'only 10 points (8 degrees of freedom): the 95 % interval of K is +-2.31 u_K' s10.err
+ok $? "10 points: +-2.31 u_K"
+awk 'NR <= 17' "$S" >s12.csv
+"$F" scale s12.csv >/dev/null 2>s12.err
+! grep -q 'degrees of freedom' s12.err
+ok $? "12 points (10 degrees of freedom): no such W10"
+
 # an arm column (the moment arm of each row) was dropped as unused and
 # --arm (0.17 m) taken instead: 42 % high for a scale at 120 mm
 awk -F, '/^#/ { next } NR == 5 { print $0 ",arm[mm]"; next } { print $0 ",170" }' "$S" >arm170.csv
