@@ -293,6 +293,8 @@ static void check_shadow(const cli_layout *L, cli_shadow *s, const void *const *
 
 	if (!len || whisker_csv_number(csv, s->field, &in, &e) != WHISKER_OK)
 		return; /* empty or not a number: the input claims no value */
+	if (isnan(out) && !strncmp(colname(o), "u_", 2))
+		return; /* an uncertainty not computed: none to differ from */
 	tol = text_rounding(text, len, &absol);
 	if (tol < 1e-9)
 		tol = 1e-9; /* the computation's own rounding */

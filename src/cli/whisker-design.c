@@ -300,6 +300,9 @@ static whisker_status evaluate(const options *o, const whisker_design *d,
 	r->ok = 0;
 	r->solved = NULL;
 	r->value = r->alt_value = r->limit = NAN;
+	/* not computed (no u_ column selected, no uncertainty given): NAN */
+	for (size_t i = 0; i < MAX_OUT; i++)
+		r->u_out[i] = NAN;
 	snprintf(r->status, sizeof r->status, "ok");
 	if (t) {
 		whisker_solution sol;

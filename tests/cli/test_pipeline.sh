@@ -210,6 +210,14 @@ expect_fail 65 "one.csv" "--noise-file with one sample" -- "$C" apply --noise-fi
 # --- every program mode: each header name once -----------------------------------
 "$G" tow a=3e-3 v0=0.05 nspeeds=4 repeats=2 seed=5 >tow.csv
 "$C" tow --calibration 25V/m --preset EF10 tow.csv >cal.csv 2>/dev/null
+# with --columns leaving the u_ columns out, they are not computed: the
+# input's u_ columns were compared with uninitialised memory ("differs
+# from the computed u_a = 4.67e-310")
+"$C" tow --preset EF10 --bench "$DATA/bench-ef10.csv" "$DATA/tow-ef10.csv" >calb.csv 2>/dev/null
+"$D" --preset EF10 calb.csv --columns a,umax >cu.csv 2>cu.err
+ok $? "design of a calibration record, --columns a,umax: exit 0"
+! grep -q 'input column u_' cu.err
+ok $? "  no u_ column compared with one not computed ($(grep -o 'input column u_[^;]*' cu.err | head -1))"
 "$D" --preset EF10 $q --sweep k1=1:4:3 >sw.csv
 i=0
 while IFS='|' read -r desc cmd; do
