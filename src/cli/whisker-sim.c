@@ -56,8 +56,8 @@ static const cli_opt prog_opts[] = {
 	{ "check", OPT_CHECK, CLI_ARG_NONE, NULL, NULL, "compare with the closed form; exit 1 above the tolerance", NULL },
 	{ "check-tolerance", OPT_CHECKTOL, CLI_ARG_REQ, "X", NULL, "relative to max |theta| (default 1e-6)", NULL },
 	{ "design", OPT_DESIGN, CLI_ARG_REQ, "FILE", NULL, "one run per design row, read as whisker-design reads\n"
-	  "a batch (length[mm], modulus, k1, preset, ...); K, B, J or J_eff\n"
-	  "of a whisker-fit or whisker-design output override", NULL },
+	  "a batch (length[mm], modulus, k1, preset, ...); K (or K_dyn), B,\n"
+	  "J or J_eff of a whisker-fit or whisker-design output override", NULL },
 	{ NULL, 0, 0, NULL, NULL, NULL, NULL }
 };
 
@@ -397,8 +397,9 @@ static whisker_status run_one(options *o, whisker_writer *w, whisker_warnings *w
 /* ------------------------------------------------------------------ */
 /* --design FILE: one run per row                                      */
 
-/* K, B and J_eff or J of a whisker-fit or whisker-design output replace
- * the lumped values of the row's design (columns our programs write) */
+/* K (or, without it, K_dyn), B and J_eff or J of a whisker-fit or
+ * whisker-design output replace the lumped values of the row's design
+ * (columns our programs write) */
 static const char *const bnames[4] = { "K", "B", "J_eff", "J" };
 static const char *const bunits[4] = { "N m/rad", "N m s/rad", "kg m2", "kg m2" };
 
@@ -425,6 +426,14 @@ static whisker_status batch_header(void *ctx, whisker_csv *csv, int first, cli_l
 				return st;
 		}
 	}
+	/* a whisker-fit impulse row has K_dyn = J (wd^2 + sigma^2), not K:
+	 * with its B and J it rings as fitted (the options' K did not) */
+	for (size_t j = 0; o->bc[0] < 0 && j < whisker_csv_ncols(csv); j++)
+		if (!strcmp(whisker_csv_colname(csv, j), "K_dyn")) {
+			o->bc[0] = (long)j;
+			if ((st = whisker_csv_set_unit(csv, j, bunits[0], err)))
+				return st;
+		}
 	o->nc = -1;
 	for (size_t j = 0; j < whisker_csv_ncols(csv); j++)
 		if (!strcmp(whisker_csv_colname(csv, j), "n"))

@@ -210,6 +210,15 @@ expect_fail 65 "one.csv" "--noise-file with one sample" -- "$C" apply --noise-fi
 # --- every program mode: each header name once -----------------------------------
 "$G" tow a=3e-3 v0=0.05 nspeeds=4 repeats=2 seed=5 >tow.csv
 "$C" tow --calibration 25V/m --preset EF10 tow.csv >cal.csv 2>/dev/null
+# a whisker-fit impulse row has K_dyn, not K: sim took its B and J with
+# the preset's K (EF30: 92.2 Hz for a fit of 64.67 Hz); it rings as fitted
+"$F" impulse --preset EF10 --medium water "$DATA/impulse-ef10.csv" >fitrow.csv 2>/dev/null
+for p in EF10 EF30; do
+	"$S" --preset "$p" --design fitrow.csv --impulse 2.17e-8 --rate 5000 --duration 0.3 --columns t,theta 2>/dev/null |
+		"$F" impulse --medium water --columns fd,sigma - >refit.csv 2>/dev/null
+	is_rel "$(csv_get refit.csv fd)" "$(csv_get fitrow.csv fd)" 1e-6 "sim of a fit row (--preset $p): fd as fitted"
+	is_rel "$(csv_get refit.csv sigma)" "$(csv_get fitrow.csv sigma)" 1e-6 "  sigma as fitted"
+done
 # with --columns leaving the u_ columns out, they are not computed: the
 # input's u_ columns were compared with uninitialised memory ("differs
 # from the computed u_a = 4.67e-310")
