@@ -481,6 +481,13 @@ static int run_fits(options *o, int tow)
 		base.C = d.sens.C;
 		base.follicle_length = d.geom.ell;
 	}
+	/* a bench's falling voltage (a sensor wired the other way round) gives
+	 * C < 0: that is the record's, not an option's, and tow's theta and
+	 * cd_eff take C > 0 */
+	if (!st && tow && (o->bench || o->calf) && !(base.C > 0))
+		st = whisker_fail(&err, WHISKER_EDATA, o->bench ? o->bench : o->calf, 0, "C",
+		                  "the %s gives C = %.6g V/m (the voltage falls as the angle grows: a sensor wired the other way round); tow takes C > 0: swap the bridge's leads, or negate v in the bench and tow logs",
+		                  o->bench ? "bench" : "calibration record", base.C);
 	bench_free(&bd);
 	cli_layout_init(&L);
 	const whisker_column *t = tow ? whisker_calib_columns(&n) : whisker_calib_bench_columns(&n);

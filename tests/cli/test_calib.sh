@@ -208,4 +208,14 @@ is_eq "$(tr '\n' ' ' <sk.csv)" "t 0 0.02 " "apply --skip-bad-rows drops the row 
 grep -q "skipped 1" sk.err; ok $? "... and counts it: $(cat sk.err)"
 expect_fail 64 "resolution" "report: no resolution and no noise" -- "$C" report cal.csv
 expect_fail 64 "--plot draws bench and tow" "--plot with apply" -- "$C" apply --plot x.png cal.csv exact.csv
+# a sensor wired the other way round: the bench's C < 0 was fed to tow as
+# if given by --calibration ("--calibration: must be positive", exit 64)
+awk -F, 'BEGIN { OFS = "," } /^#/ || /^angle/ { print; next } { $2 = sprintf("%.9f", 0.2 - $2); print }' "$DATA/bench-ef10.csv" >brev.csv
+"$C" bench --preset EF10 --columns C brev.csv >crev.csv 2>/dev/null
+is_rel "$(csv_get crev.csv C)" -25 0.01 "reversed bench: C = -25 V/m (the sign carried)"
+expect_fail 65 "brev.csv: column \"C\": the bench gives C = -2" "tow --bench with C < 0: the bench named, exit 65" -- \
+	"$C" tow --preset EF10 --bench brev.csv "$DATA/tow-ef10.csv"
+"$C" bench --preset EF10 brev.csv >crec.csv 2>/dev/null
+expect_fail 65 "column \"C\": the calibration record gives C = -2" "tow --calibration-file with C < 0: exit 65" -- \
+	"$C" tow --preset EF10 --calibration-file crec.csv "$DATA/tow-ef10.csv"
 done_testing
