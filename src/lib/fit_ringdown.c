@@ -3454,10 +3454,15 @@ static whisker_status rd_identifiable(const rd_fit *C, whisker_error *err)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: the fitted decay (sigma = %.4g 1/s) is over within %d samples",
 		                    rate, ns);
-	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
+	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs && P->uniform)
 		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
 		                    "no identifiable ring-down: fd = %.4g Hz lies near the Nyquist frequency %.4g Hz (noise?)",
 		                    C->p[PW] / (2 * M_PI), 0.5 * C->r->fs);
+	/* a window with gaps: its mean rate is not the sampling's */
+	if (C->oscillating && C->p[PW] / (2 * M_PI) > RD_NYQUIST * 0.5 * C->r->fs)
+		return whisker_fail(err, WHISKER_ENOSOLUTION, NULL, 0, NULL,
+		                    "no identifiable ring-down: fd = %.4g Hz lies near half the window's mean sampling rate, %.4g Hz (%zu samples over %.4g s, with gaps): too few samples to follow a decay",
+		                    C->p[PW] / (2 * M_PI), 0.5 * C->r->fs, P->nobs, C->t[P->i1 - 1] - C->t[P->i0]);
 	return WHISKER_OK;
 }
 

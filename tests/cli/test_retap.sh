@@ -150,6 +150,10 @@ done
 ok $? "the same in mV at 20 kHz: fits"
 ok_fit_within o.csv "$(gen_truth m.csv sigma)" "$(gen_truth m.csv fd)" 3.29 "  "
 
+# a log with gaps: its window's mean rate is not its sampling's, and the
+# refusal named a "Nyquist frequency 261.6 Hz" of a log sampled at 3.7 kHz
+expect_fail 1 "near half the window's mean sampling rate, 261.6 Hz (19 samples over 0.03441 s, with gaps)" \
+	"gaps: the refusal names the mean rate and the gaps" -- "$F" impulse --medium air "$WHISKER_TOP/tests/data/impulse-gaps.csv"
 done_testing
 
 # --from inside a hold or in the baseline before a kick: the model bent
