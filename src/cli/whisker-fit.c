@@ -158,6 +158,8 @@ static int parse_options(int argc, char **argv, options *o)
 		st = cli_bad(c, "--plot draws one input: give one FILE");
 	else if (!strcmp(o->cmd, "module") && (!o->scale_file || !o->impulse_file || o->nfiles))
 		st = cli_bad(c, "module needs --scale FILE and --impulse FILE and no other FILE");
+	else if (!strcmp(o->cmd, "module") && !strcmp(o->scale_file, "-") && !strcmp(o->impulse_file, "-"))
+		st = cli_bad(c, "--scale - and --impulse -: standard input holds one log; give the other as a file");
 	else if (!(o->arm > 0))
 		st = cli_bad(c, "--arm must be positive");
 	else if (!strcmp(o->cmd, "module") && (isfinite(o->K) || isfinite(o->uK) || isfinite(o->uK_rel)))

@@ -130,6 +130,8 @@ expect_fail 66 "cannot open" "missing file -> 66" -- "$F" impulse "$T/missing.cs
 expect_fail 64 "unknown subcommand" "unknown subcommand -> 64" -- "$F" frobnicate
 expect_fail 64 "missing subcommand" "no subcommand -> 64" -- "$F"
 expect_fail 64 "module needs --scale" "module without --impulse" -- "$F" module --scale "$DATA/scale-ef10.csv"
+expect_fail 64 "--scale - and --impulse -: standard input holds one log" "module: both logs from standard input" -- \
+	"$F" module --scale - --impulse - </dev/null
 # module takes K from the scale log: --stiffness was silently ignored
 expect_fail 64 "--stiffness and --u-stiffness do nothing in module" "module --stiffness: usage error" -- \
 	"$F" module --preset EF10 --medium water --scale "$DATA/scale-ef10.csv" --impulse "$DATA/impulse-ef10.csv" --stiffness 3
