@@ -848,6 +848,8 @@ typedef struct {
 	double noise_lobe;         /* noise sd the lobes must beat, and the   */
 	size_t lag;                /* period in samples it was read over (0: */
 	                           /* noise_w; rd_noise_lobe)                */
+	int lobe_spec;             /* lobe_hw holds rd_lobe_spectrum's half   */
+	size_t lobe_hw;            /* width for the whole window (rd_noise_lobe) */
 	size_t irel;               /* detected release (first free sample)    */
 	double base, noise;        /* tail median; noise standard deviation  */
 	double w;                  /* spectral estimate of wd, rad/s         */
@@ -1115,6 +1117,8 @@ static size_t rd_lobe_find(rd_fit *C, size_t hw_set, int *nomem, rd_lobe_info *I
 				double dt = (t[w1 - 1] - t[w0]) / (double)(w1 - w0 - 1);
 				if (fabs(C->seed[PW]) > 0)
 					hw = (size_t)(2 * M_PI / fabs(C->seed[PW]) / dt / (2 * RD_LOBE_SMOOTH));
+			} else if (C->lobe_spec) {
+				hw = C->lobe_hw; /* rd_noise_lobe's spectrum of the window */
 			} else {
 				rd_lobe_spectrum(C, w0, &sig, &hw, &st2);
 			}
@@ -1399,6 +1403,8 @@ static int rd_noise_lobe(rd_fit *C)
 		w = rd_lobe_spectrum(C, w0, &sig, &hw, &st);
 		if (st == WHISKER_ENOMEM)
 			return -1;
+		C->lobe_spec = 1; /* rd_lobe_find takes the half width from it */
+		C->lobe_hw = hw;
 		if (st)
 			w = 0;
 	}

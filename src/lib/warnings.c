@@ -585,6 +585,16 @@ void whisker_warn_record_time(whisker_warnings *w, const double *t, size_t n,
 	w16_add(w, 0, 199, one);
 }
 
+/* The largest |v[i]| of the finite samples (0: none). */
+static double max_abs_finite(const double *v, size_t n)
+{
+	double top = 0;
+	for (size_t i = 0; i < n; i++)
+		if (isfinite(v[i]) && fabs(v[i]) > top)
+			top = fabs(v[i]);
+	return top;
+}
+
 /* W16 for an angle column beyond a quarter turn: degrees or mrad read as
  * radians (the first of the two that brings the angles within range is
  * suggested); W04 otherwise (whisker_warn_angle). */
@@ -592,13 +602,10 @@ void whisker_warn_log_angle(whisker_warnings *w, const char *name, const double 
                             size_t n, int unit_given, const char *context, double theta_max)
 {
 	char one[300];
-	double top = 0;
 
 	if (!theta)
 		return;
-	for (size_t i = 0; i < n; i++)
-		if (isfinite(theta[i]) && fabs(theta[i]) > top)
-			top = fabs(theta[i]);
+	double top = max_abs_finite(theta, n);
 	if (!name || !*name)
 		name = "angle";
 	if (!(top > WHISKER_ANGLE_PLAUSIBLE_MAX)) {
@@ -626,13 +633,10 @@ void whisker_warn_log_voltage(whisker_warnings *w, const char *name, const doubl
                               size_t n, int unit_given)
 {
 	char one[300];
-	double top = 0;
 
 	if (!v)
 		return;
-	for (size_t i = 0; i < n; i++)
-		if (isfinite(v[i]) && fabs(v[i]) > top)
-			top = fabs(v[i]);
+	double top = max_abs_finite(v, n);
 	if (!(top > WHISKER_V_PLAUSIBLE_MAX))
 		return;
 	if (!name || !*name)
